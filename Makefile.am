@@ -1,0 +1,80 @@
+## Makefile.am — the whole build in one non-recursive file.
+ACLOCAL_AMFLAGS = -I m4
+
+AM_CPPFLAGS = -I$(top_builddir) -I$(srcdir)/src -I$(builddir) -D_POSIX_C_SOURCE=200809L \
+	-DPN_POV_INCLUDE_DIR='"/usr/share/povray-3.7/include"'
+AM_CFLAGS = $(WARN_CFLAGS) $(SAN_CFLAGS) $(PTHREAD_CFLAGS) $(PNG_CFLAGS) $(OPENEXR_CFLAGS)
+AM_LDFLAGS = $(SAN_CFLAGS)
+LDADD = libpenumbra.a $(PNG_LIBS) $(OPENEXR_LIBS) $(PTHREAD_LIBS) -lm
+
+bin_PROGRAMS = src/penumbra src/penumbra-compare
+noinst_LIBRARIES = libpenumbra.a
+dist_man_MANS = man/penumbra.1 man/penumbra-compare.1
+
+# --- the front end: scanner, parser, syntax tree, evaluator
+FRONT = \
+	\
+	src/source.c src/source.h src/diag.c src/diag.h \
+	src/keyword.c src/keyword.h src/keywords.def \
+	src/ast.c src/ast.h src/parse.c src/parse.h \
+	src/arena.c src/arena.h src/value.c src/value.h src/eval.h src/eval.c src/eval_expr.c src/eval_func.c \
+	src/eval_scene.c src/eval_texture.c src/include.c src/include.h
+
+# --- scene entities and the renderer
+CORE = \
+	src/vec.h src/xform.c src/xform.h src/color.h \
+	src/scene.c src/scene.h \
+	src/shape.h src/shape_sphere.c src/shape_plane.c src/shape_box.c \
+	src/camera.c src/camera.h src/sampler.c src/sampler.h \
+	src/texture.c src/texture.h src/shade.c src/shade.h \
+	src/render.c src/render.h src/progress.c src/progress.h
+
+# --- images in and out
+IMAGE = \
+	src/image.c src/image.h src/write_png.c src/write_exr.c src/write_ppm.c \
+	src/read_image.c src/compare.c src/compare.h
+
+libpenumbra_a_SOURCES = $(FRONT) $(CORE) $(IMAGE) src/options.c src/options.h
+nodist_libpenumbra_a_SOURCES = grammar/parser.c grammar/parser.h grammar/scanner.c
+
+src_penumbra_SOURCES = src/main.c
+src_penumbra_compare_SOURCES = src/compare_main.c
+
+# Generated front end. Explicit rules (not automake's ylwrap) keep bison's own names.
+BUILT_SOURCES = grammar/parser.c grammar/parser.h grammar/scanner.c
+CLEANFILES = $(BUILT_SOURCES) grammar/parser.output
+grammar/parser.h: grammar/parser.c
+grammar/parser.c: $(srcdir)/grammar/parser.y
+	$(AM_V_GEN)$(MKDIR_P) grammar && \
+	$(BISON) -Wall -Werror -d -o grammar/parser.c $(srcdir)/grammar/parser.y
+grammar/scanner.c: $(srcdir)/grammar/scanner.l grammar/parser.h
+	$(AM_V_GEN)$(MKDIR_P) grammar && $(LEX) -o grammar/scanner.c $(srcdir)/grammar/scanner.l
+# flex's skeleton: keep our warnings, minus what its generated code cannot avoid
+grammar/libpenumbra_a-scanner.$(OBJEXT): CFLAGS += -Wno-unused-function -Wno-sign-compare
+
+# --- tests
+check_PROGRAMS = tests/unit/test_math tests/unit/test_image tests/unit/test_options \
+	tests/unit/test_sampler tests/unit/test_render
+tests_unit_test_math_SOURCES = tests/unit/test_math.c tests/unit/check.h
+tests_unit_test_image_SOURCES = tests/unit/test_image.c tests/unit/check.h
+tests_unit_test_options_SOURCES = tests/unit/test_options.c tests/unit/check.h
+tests_unit_test_sampler_SOURCES = tests/unit/test_sampler.c tests/unit/check.h
+tests_unit_test_render_SOURCES = tests/unit/test_render.c tests/unit/check.h
+
+SCRIPT_TESTS = tests/cli.sh tests/parse.sh tests/includes.sh tests/render.sh tests/output.sh
+TESTS = $(check_PROGRAMS) $(SCRIPT_TESTS)
+TEST_EXTENSIONS = .sh
+SH_LOG_COMPILER = $(SHELL)
+AM_TESTS_ENVIRONMENT = \
+	PENUMBRA='$(abs_top_builddir)/src/penumbra'; \
+	PENUMBRA_COMPARE='$(abs_top_builddir)/src/penumbra-compare'; \
+	POVRAY='$(POVRAY)'; top_srcdir='$(abs_top_srcdir)'; \
+	export PENUMBRA PENUMBRA_COMPARE POVRAY top_srcdir;
+
+EXTRA_DIST = grammar/parser.y grammar/scanner.l $(SCRIPT_TESTS) tests/lib.sh tests/parse tests/render \
+	scenes README.md quickstart .ci/run docs
+
+# `make demo`: render the demo scene
+demo: src/penumbra
+	src/penumbra $(srcdir)/scenes/demo.pov +W640 +H480 -o demo.png
+.PHONY: demo

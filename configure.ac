@@ -1,0 +1,76 @@
+AC_PREREQ([2.69])
+AC_INIT([penumbra], [0.1.0], [], [penumbra])
+AC_CONFIG_SRCDIR([src/main.c])
+AC_CONFIG_AUX_DIR([build-aux])
+AC_CONFIG_MACRO_DIR([m4])
+AC_CONFIG_HEADERS([config.h])
+AM_INIT_AUTOMAKE([foreign subdir-objects -Wall -Werror parallel-tests color-tests])
+AM_SILENT_RULES([yes])
+
+AC_PROG_CC
+AM_PROG_AR
+AC_PROG_RANLIB
+
+dnl --- flex and bison (needed to build from a git checkout; tarballs ship the output)
+AC_PROG_LEX([noyywrap])
+AS_IF([test "x$LEX" = "x:" && test ! -f "$srcdir/grammar/scan.c"],
+  [AC_MSG_ERROR([flex is required: install the Debian package 'flex'])])
+AC_PATH_PROG([BISON], [bison], [no])
+AS_IF([test "x$BISON" != "xno"], [
+  AC_MSG_CHECKING([whether bison is 3.0 or newer])
+  bison_major=`$BISON --version | sed -n '1s/.* \([[0-9]]*\)\..*/\1/p'`
+  AS_IF([test -n "$bison_major" && test "$bison_major" -ge 3],
+    [AC_MSG_RESULT([yes])],
+    [AC_MSG_RESULT([no]); BISON=no])
+])
+AS_IF([test "x$BISON" = "xno" && test ! -f "$srcdir/grammar/parse.c"],
+  [AC_MSG_ERROR([bison 3 or newer is required: install the Debian package 'bison'])])
+AC_SUBST([BISON])
+
+dnl --- libraries
+PKG_PROG_PKG_CONFIG
+AS_IF([test -z "$PKG_CONFIG"],
+  [AC_MSG_ERROR([pkg-config is required: install the Debian package 'pkg-config'])])
+PKG_CHECK_MODULES([PNG], [libpng], [],
+  [AC_MSG_ERROR([libpng is required: install the Debian package 'libpng-dev'])])
+PKG_CHECK_MODULES([OPENEXR], [OpenEXR], [],
+  [AC_MSG_ERROR([OpenEXR is required: install the Debian package 'libopenexr-dev'])])
+dnl We only use the C API (OpenEXRCore): link that library alone, not the C++ ones.
+OPENEXR_LIBS="`$PKG_CONFIG --libs-only-L OpenEXR` `$PKG_CONFIG --libs-only-l OpenEXR | tr ' ' '\n' | grep OpenEXRCore`"
+save_CPPFLAGS=$CPPFLAGS; CPPFLAGS="$CPPFLAGS $OPENEXR_CFLAGS"
+AC_CHECK_HEADER([openexr.h], [],
+  [AC_MSG_ERROR([openexr.h (OpenEXRCore) not found: install the Debian package 'libopenexr-dev'])])
+CPPFLAGS=$save_CPPFLAGS
+save_LIBS=$LIBS; LIBS="$LIBS $OPENEXR_LIBS"
+AC_CHECK_FUNC([exr_start_write], [],
+  [AC_MSG_ERROR([cannot link the OpenEXRCore C API: install the Debian package 'libopenexr-dev'])])
+LIBS=$save_LIBS
+
+AC_CHECK_HEADER([pthread.h], [], [AC_MSG_ERROR([pthreads are required (pthread.h): install 'libc6-dev'])])
+PTHREAD_CFLAGS=-pthread
+PTHREAD_LIBS=-pthread
+AC_SUBST([PTHREAD_CFLAGS])
+AC_SUBST([PTHREAD_LIBS])
+AC_SEARCH_LIBS([sqrt], [m])
+
+dnl --- optional peers
+AC_PATH_PROG([POVRAY], [povray], [])
+AC_SUBST([POVRAY])
+
+dnl --- warnings and sanitizers
+WARN_CFLAGS="-Wall -Wextra -Wshadow -Wmissing-prototypes -Wstrict-prototypes -Wpointer-arith -Wformat=2 -Wundef"
+AC_SUBST([WARN_CFLAGS])
+AC_ARG_ENABLE([sanitizers],
+  [AS_HELP_STRING([--enable-sanitizers], [build with AddressSanitizer and UndefinedBehaviorSanitizer])],
+  [], [enable_sanitizers=no])
+SAN_CFLAGS=
+AS_IF([test "x$enable_sanitizers" = "xyes"],
+  [SAN_CFLAGS="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined"])
+AC_SUBST([SAN_CFLAGS])
+AC_ARG_ENABLE([werror],
+  [AS_HELP_STRING([--enable-werror], [treat compiler warnings as errors])],
+  [], [enable_werror=no])
+AS_IF([test "x$enable_werror" = "xyes"], [WARN_CFLAGS="$WARN_CFLAGS -Werror"])
+
+AC_CONFIG_FILES([Makefile])
+AC_OUTPUT

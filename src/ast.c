@@ -1,0 +1,161 @@
+/* ast.c — constructing syntax-tree nodes (in an arena) and dumping them as text. */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include "ast.h"
+
+/* Nodes are allocated in chunks and freed together: the tree lives as long as the scene's
+ * evaluation (macros keep pointers into it). */
+typedef struct chunk {
+  struct chunk *next;
+  size_t used;
+  pn_ast nodes[1024];
+} chunk;
+
+static chunk *chunks;
+/* owned strings and item arrays, freed with the nodes */
+static void **owned;
+static size_t n_owned, cap_owned;
+
+static void own(void *p) {
+  if (n_owned == cap_owned) {
+    cap_owned = cap_owned ? cap_owned * 2 : 256;
+    void **n = realloc(owned, cap_owned * sizeof *n);
+    if (!n) { perror("penumbra"); exit(3); }
+    owned = n;
+  }
+  owned[n_owned++] = p;
+}
+
+pn_ast *pn_ast_new(pn_ast_kind kind, pn_loc loc) {
+  if (!chunks || chunks->used == sizeof chunks->nodes / sizeof chunks->nodes[0]) {
+    chunk *c = calloc(1, sizeof *c);
+    if (!c) { perror("penumbra"); exit(3); }
+    c->next = chunks;
+    chunks = c;
+  }
+  pn_ast *n = &chunks->nodes[chunks->used++];
+  n->kind = kind;
+  n->loc = loc;
+  return n;
+}
+
+void pn_ast_free_all(void) {
+  for (size_t i = 0; i < n_owned; i++) free(owned[i]);
+  free(owned);
+  owned = NULL;
+  n_owned = cap_owned = 0;
+  while (chunks) {
+    chunk *n = chunks->next;
+    free(chunks);
+    chunks = n;
+  }
+}
+
+pn_ast *pn_ast_list(pn_loc loc) { return pn_ast_new(PN_AST_LIST, loc); }
+
+pn_ast *pn_ast_push(pn_ast *list, pn_ast *item) {
+  if (list->n == list->cap) {
+    int cap = list->cap ? list->cap * 2 : 4;
+    pn_ast **items = malloc((size_t)cap * sizeof *items);
+    if (!items) { perror("penumbra"); exit(3); }
+    if (list->n) memcpy(items, list->items, (size_t)list->n * sizeof *items);
+    own(items);  /* the old array stays owned too; freed at the end */
+    list->items = items;
+    list->cap = cap;
+  }
+  list->items[list->n++] = item;
+  if (list->n == 1 && list->loc.src == NULL) list->loc = item->loc;
+  else list->loc = pn_loc_span(list->loc, item->loc);
+  return list;
+}
+
+pn_ast *pn_ast_word(pn_kw kw, pn_loc loc) {
+  pn_ast *n = pn_ast_new(PN_AST_WORD, loc);
+  n->kw = kw;
+  return n;
+}
+
+pn_ast *pn_ast_block(pn_kw kw, pn_ast *items, pn_loc loc) {
+  pn_ast *n = pn_ast_new(PN_AST_BLOCK, loc);
+  n->kw = kw;
+  n->a = items;
+  return n;
+}
+
+pn_ast *pn_ast_named(pn_ast_kind kind, char *str, pn_ast *a, pn_ast *b, pn_loc loc) {
+  pn_ast *n = pn_ast_new(kind, loc);
+  if (str) own(str);
+  n->str = str;
+  n->a = a;
+  n->b = b;
+  return n;
+}
+
+pn_ast *pn_ast_number(double v, pn_loc loc) {
+  pn_ast *n = pn_ast_new(PN_AST_NUMBER, loc);
+  n->num = v;
+  return n;
+}
+
+pn_ast *pn_ast_string(pn_ast_kind kind, char *s, pn_loc loc) {
+  return pn_ast_named(kind, s, NULL, NULL, loc);
+}
+
+pn_ast *pn_ast_kwnode(pn_ast_kind kind, pn_kw kw, pn_ast *a, pn_ast *b, pn_loc loc) {
+  pn_ast *n = pn_ast_new(kind, loc);
+  n->kw = kw;
+  n->a = a;
+  n->b = b;
+  return n;
+}
+
+pn_ast *pn_ast_op(pn_ast_kind kind, int op, pn_ast *a, pn_ast *b, pn_ast *c, pn_loc loc) {
+  pn_ast *n = pn_ast_new(kind, loc);
+  n->op = op;
+  n->a = a;
+  n->b = b;
+  n->c = c;
+  return n;
+}
+
+static const char *const kind_names[] = {
+  "list", "word", "block", "badblock", "bracket", "number", "string", "ident", "const",
+  "unary", "binary", "ternary", "vector", "call", "macrocall", "member", "index", "color",
+  "colortype", "colorcomp", "array", "init", "declare", "undef", "if", "ifdef", "while", "for",
+  "switch", "case", "break", "macro", "include", "version", "message", "default",
+};
+
+const char *pn_ast_kind_name(pn_ast_kind kind) { return kind_names[kind]; }
+
+static void dump_op(FILE *f, int op) {
+  if (op == PN_OP_LE) fputs(" <=", f);
+  else if (op == PN_OP_GE) fputs(" >=", f);
+  else if (op == PN_OP_NE) fputs(" !=", f);
+  else if (op > 32 && op < 127) fprintf(f, " %c", op);
+  else if (op) fprintf(f, " %d", op);
+}
+
+void pn_ast_dump(const pn_ast *node, int depth, void *file) {
+  FILE *f = file;
+  fprintf(f, "%*s", depth * 2, "");
+  if (!node) { fputs("(null)\n", f); return; }
+  int line = 0, col = 0;
+  pn_source_linecol(node->loc.src, node->loc.begin, &line, &col);
+  fprintf(f, "%s@%d:%d", kind_names[node->kind], line, col);
+  switch (node->kind) {
+  case PN_AST_NUMBER: fprintf(f, " %.17g", node->num); break;
+  case PN_AST_STRING: fprintf(f, " \"%s\"", node->str); break;
+  case PN_AST_UNARY: case PN_AST_BINARY: dump_op(f, node->op); break;
+  case PN_AST_DECLARE: case PN_AST_IFDEF: case PN_AST_CASE: case PN_AST_MESSAGE:
+    fprintf(f, " %d", node->op); break;
+  default: break;
+  }
+  if (node->kw) fprintf(f, " %s", pn_keyword_name(node->kw));
+  if (node->str && node->kind != PN_AST_STRING) fprintf(f, " %s", node->str);
+  fputc('\n', f);
+  for (int i = 0; i < node->n; i++) pn_ast_dump(node->items[i], depth + 1, f);
+  if (node->a) pn_ast_dump(node->a, depth + 1, f);
+  if (node->b) pn_ast_dump(node->b, depth + 1, f);
+  if (node->c) pn_ast_dump(node->c, depth + 1, f);
+}

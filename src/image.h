@@ -1,0 +1,72 @@
+/* image.h — a float RGBA raster and the writers and readers that move it to and from files.
+ *
+ * The raster is linear light, row 0 at the top, 4 floats per pixel (R, G, B, A).
+ * Writers live one per file (write_png.c, write_exr.c, write_ppm.c) behind pn_writer.
+ */
+#ifndef PN_IMAGE_H
+#define PN_IMAGE_H
+
+#include <stddef.h>
+#include <stdbool.h>
+
+typedef struct pn_image {
+  int width;    /* pixels per row */
+  int height;   /* rows */
+  float *rgba;  /* width*height*4 floats, linear, row-major from the top row */
+} pn_image;
+
+typedef enum pn_format {
+  PN_FORMAT_NONE = 0, /* not chosen: decide from the output suffix, else PNG */
+  PN_FORMAT_PNG,
+  PN_FORMAT_EXR,
+  PN_FORMAT_PPM
+} pn_format;
+
+typedef struct pn_write_opts {
+  pn_format format;  /* which writer */
+  int bit_depth;     /* PNG/PPM: 8 or 16 */
+  bool exr_float;    /* EXR: 32-bit float channels instead of half */
+  double gamma;      /* PNG/PPM transfer: 0 = sRGB curve, >0 = power 1/gamma; EXR is always linear */
+  bool alpha;        /* PNG: write an alpha channel */
+} pn_write_opts;
+
+/* One output format. Writers write to an already-chosen path (a temporary name). */
+typedef struct pn_writer {
+  const char *name;    /* "png", "exr", "ppm" */
+  const char *suffix;  /* ".png", ".exr", ".ppm" */
+  /* returns 0, or -1 with a message in err */
+  int (*write)(const pn_image *img, const char *path, const pn_write_opts *opts,
+               char *err, size_t errlen);
+} pn_writer;
+
+extern const pn_writer pn_writer_png;
+extern const pn_writer pn_writer_exr;
+extern const pn_writer pn_writer_ppm;
+
+pn_image *pn_image_new(int width, int height);  /* zeroed; NULL on allocation failure */
+void pn_image_free(pn_image *img);
+
+const pn_writer *pn_image_writer(pn_format format);
+pn_format pn_image_format_from_name(const char *name);   /* "png"/"exr"/"ppm", else NONE */
+pn_format pn_image_format_from_path(const char *path);   /* by suffix, else NONE */
+
+/* Write through a temporary file in the target folder, then rename into place: a failure
+ * never leaves a partial file and never clobbers an existing one. 0 or -1 with err set. */
+int pn_image_write(const pn_image *img, const char *path, const pn_write_opts *opts,
+                   char *err, size_t errlen);
+
+/* Read PNG, EXR or PPM (by content). PNG/PPM values are decoded to linear with the given
+ * transfer (gamma as in pn_write_opts; <0 = leave the stored values as they are, scaled to 0..1);
+ * EXR values are read as stored. NULL with err set on failure. */
+pn_image *pn_image_read(const char *path, double gamma, char *err, size_t errlen);
+/* The format of an existing file by its first bytes (as pn_image_read decides);
+ * NONE with err set when it cannot be opened or is none of the three. */
+pn_format pn_image_format_from_content(const char *path, char *err, size_t errlen);
+
+/* Transfer functions. gamma 0 = sRGB, >0 = pure power law. */
+double pn_gamma_encode(double linear, double gamma);
+double pn_gamma_decode(double encoded, double gamma);
+/* Quantise an encoded value in 0..1 to 0..maxval (255 or 65535), clamped, rounded to nearest. */
+unsigned pn_quantize(double encoded, unsigned maxval);
+
+#endif

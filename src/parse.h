@@ -1,0 +1,22 @@
+/* parse.h — turning one source file into a syntax tree (flex scanner + bison parser). */
+#ifndef PN_PARSE_H
+#define PN_PARSE_H
+
+#include "ast.h"
+#include "source.h"
+
+/* Shared by the scanner and the parser of one file. */
+typedef struct pn_lexctx {
+  const pn_source *src;  /* the file being read */
+  int offset;            /* byte offset of the next token */
+  int *braces;           /* offsets of the '{' not yet closed */
+  int n_braces, cap_braces;
+  int comment_depth;     /* nesting of block comments */
+  int comment_start;     /* offset of the outermost open comment */
+  int lex_errors;        /* errors the scanner reported itself */
+  pn_ast *root;          /* result */
+} pn_lexctx;
+
+/* Parse a whole file; NULL after reporting diagnostics on a syntax error. */
+pn_ast *pn_parse_source(const pn_source *src);
+#endif

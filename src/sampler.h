@@ -1,0 +1,51 @@
+/* sampler.h — the one deterministic sampler behind every distributed effect.
+ *
+ * A camera sample is a point in many dimensions (pixel offset, lens, time, light, gloss...).
+ * Each coordinate is a pure function of (pixel x, pixel y, sample index, dimension, seed), so
+ * an image is bit-identical for any thread count and tile order.
+ */
+#ifndef PN_SAMPLER_H
+#define PN_SAMPLER_H
+
+#include <stdint.h>
+
+/* Dimension numbers. Dimensions 0 and 1 are the offset inside the pixel; later effects take
+ * the next free ones in a fixed order. */
+enum pn_sampler_dim {
+  PN_DIM_PIXEL_X = 0,   /* film x offset inside the pixel, 0..1 */
+  PN_DIM_PIXEL_Y = 1,   /* film y offset inside the pixel, 0..1 (down) */
+  PN_DIM_LENS_U = 2,    /* depth of field: lens position */
+  PN_DIM_LENS_V = 3,
+  PN_DIM_TIME = 4,      /* motion blur: time in the shutter interval */
+  PN_DIM_FREE = 5       /* first dimension for per-bounce uses (lights, gloss...) */
+};
+
+typedef struct pn_sampler pn_sampler;
+
+/* One sampler kind. */
+typedef struct pn_sampler_ops {
+  const char *name;     /* "center", "random" */
+  /* Coordinate dim of sample `sample` of pixel (px, py), in [0, 1). Pure function. */
+  double (*get)(const pn_sampler *s, uint32_t px, uint32_t py, uint32_t sample, uint32_t dim);
+} pn_sampler_ops;
+
+struct pn_sampler {
+  const pn_sampler_ops *ops;   /* the kind */
+  uint32_t spp;                /* samples per pixel */
+  uint32_t seed;               /* decorrelates whole images */
+};
+
+/* A sampler by name: "center" (every coordinate 0.5: one sample at the pixel centre; spp is
+ * forced to 1) or "random" (independent uniform values from an integer hash of
+ * (px, py, sample, dim, seed)). spp 0 counts as 1. NULL for an unknown name or no memory. */
+pn_sampler *pn_sampler_new(const char *name, uint32_t spp, uint32_t seed);
+void pn_sampler_free(pn_sampler *s);
+
+static inline double pn_sampler_get(const pn_sampler *s, uint32_t px, uint32_t py,
+                                    uint32_t sample, uint32_t dim) {
+  return s->ops->get(s, px, py, sample, dim);
+}
+
+/* A 64-bit hash of five integers (the random sampler's mixer), for tests and other users. */
+uint64_t pn_sampler_hash(uint32_t px, uint32_t py, uint32_t sample, uint32_t dim, uint32_t seed);
+#endif

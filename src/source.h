@@ -1,0 +1,39 @@
+/* source.h — scene source files held in memory, and locations (byte ranges) within them.
+ *
+ * Every AST node and scene entity carries a pn_loc; diagnostics turn it into file:line:col
+ * with the source line and a caret.
+ */
+#ifndef PN_SOURCE_H
+#define PN_SOURCE_H
+
+#include <stddef.h>
+
+typedef struct pn_source pn_source;
+
+typedef struct pn_loc {
+  const pn_source *src;  /* the file, or NULL for locations outside any file */
+  int begin, end;        /* byte offsets: [begin, end) */
+} pn_loc;
+
+struct pn_source {
+  char *path;              /* as opened (used in messages) */
+  char *text;              /* whole file, NUL-terminated */
+  size_t len;              /* bytes in text */
+  const pn_source *parent; /* the file that included this one, or NULL */
+  pn_loc include_loc;      /* where parent included it */
+  pn_source *next;         /* registry chain */
+};
+
+/* Load a file (NULL with errno set on failure) or wrap a string as a source. The registry
+ * owns them until pn_source_free_all. */
+pn_source *pn_source_load(const char *path, const pn_source *parent, pn_loc include_loc);
+pn_source *pn_source_from_string(const char *name, const char *text);
+void pn_source_free_all(void);
+
+/* 1-based line and column (columns count bytes) of a byte offset. */
+void pn_source_linecol(const pn_source *src, int offset, int *line, int *col);
+/* The text of the line holding offset: pointer and length (without the newline). */
+const char *pn_source_line(const pn_source *src, int offset, int *len);
+
+pn_loc pn_loc_span(pn_loc a, pn_loc b);   /* from the start of a to the end of b */
+#endif

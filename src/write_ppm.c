@@ -1,0 +1,72 @@
+/* write_ppm.c — the PPM writer: binary P6, maxval 255 or 65535 (big-endian), gamma-encoded.
+ * Error messages give only the reason; pn_image_write adds the file name. */
+#define _POSIX_C_SOURCE 200809L
+
+#include "image.h"
+
+#include <errno.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+static void pack_row(const pn_image *img, int y, double gamma, unsigned maxval,
+                     unsigned char *row) {
+  const float *src = img->rgba + (size_t)y * (size_t)img->width * 4;
+  size_t k = 0;
+  for (int x = 0; x < img->width; x++, src += 4) {
+    for (int c = 0; c < 3; c++) {
+      unsigned q = pn_quantize(pn_gamma_encode(src[c], gamma), maxval);
+      if (maxval > 255u) row[k++] = (unsigned char)(q >> 8);
+      row[k++] = (unsigned char)(q & 0xFF);
+    }
+  }
+}
+
+static int write_ppm(const pn_image *img, const char *path, const pn_write_opts *opts,
+                     char *err, size_t errlen) {
+  int depth = opts->bit_depth == 0 ? 8 : opts->bit_depth;
+  if (depth != 8 && depth != 16) {
+    snprintf(err, errlen, "PPM bit depth must be 8 or 16, not %d", depth);
+    return -1;
+  }
+  if (!(opts->gamma >= 0)) {
+    snprintf(err, errlen, "invalid gamma %g", opts->gamma);
+    return -1;
+  }
+  if (!img->rgba || img->width <= 0 || img->height <= 0) {
+    snprintf(err, errlen, "invalid image size %dx%d", img->width, img->height);
+    return -1;
+  }
+  const unsigned maxval = depth == 16 ? 65535u : 255u;
+  const size_t rowbytes = (size_t)img->width * 3 * (size_t)(depth / 8);
+  unsigned char *row = malloc(rowbytes);
+  if (!row) {
+    snprintf(err, errlen, "out of memory");
+    return -1;
+  }
+  FILE *fp = fopen(path, "wb");
+  if (!fp) {
+    snprintf(err, errlen, "%s", strerror(errno));
+    free(row);
+    return -1;
+  }
+  int ok = fprintf(fp, "P6\n%d %d\n%u\n", img->width, img->height, maxval) > 0;
+  for (int y = 0; ok && y < img->height; y++) {
+    pack_row(img, y, opts->gamma, maxval, row);
+    ok = fwrite(row, 1, rowbytes, fp) == rowbytes;
+  }
+  free(row);
+  if (ok) ok = fflush(fp) == 0;
+  int saved = errno;
+  if (fclose(fp) != 0 && ok) {
+    ok = 0;
+    saved = errno;
+  }
+  if (!ok) {
+    snprintf(err, errlen, "%s", saved ? strerror(saved) : "write error");
+    return -1;
+  }
+  return 0;
+}
+
+const pn_writer pn_writer_ppm = {"ppm", ".ppm", write_ppm};

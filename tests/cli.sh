@@ -1,0 +1,73 @@
+#!/bin/sh
+# cli.sh — the command line: help, version, exit statuses, errors that name their file,
+# output naming, and that failures never write or clobber an output file.
+. "$top_srcdir/tests/lib.sh"
+cd "$scratch"
+
+cat > good.pov <<'POV'
+#version 3.7;
+global_settings { assumed_gamma 1.0 }
+camera { location <0, 0, -3> look_at 0 }
+light_source { <2, 4, -3> color rgb 1 }
+sphere { 0, 1 pigment { color rgb <1, 0, 0> } }
+POV
+printf 'sphere { <0,0,0>, 1\n  pigment { color rgb 1 }\n' > unclosed.pov
+printf '#version 3.7;\nsphere { <0, 0, 0> 1 pigment { colr rgb 1 } }\n' > syntax.pov
+
+"$PENUMBRA" --help > help.txt; rc=$?
+check "--help exits 0" [ "$rc" -eq 0 ]
+for word in --output --width --height --format --threads --quiet +FN16 +FE +FP +WT +L Input_File_Name Library_Path; do
+  check "--help mentions $word" grep -q -- "$word" help.txt
+done
+"$PENUMBRA" --version > version.txt; rc=$?
+check "--version exits 0 and names penumbra" sh -c "[ $rc -eq 0 ] && grep -q '^penumbra ' version.txt"
+
+"$PENUMBRA" --frobnicate good.pov 2> err.txt; rc=$?
+check "unknown option: exit 1" [ "$rc" -eq 1 ]
+check "unknown option: message names it" grep -q "unknown option '--frobnicate'" err.txt
+"$PENUMBRA" 2> err.txt; rc=$?
+check "no scene: exit 1" [ "$rc" -eq 1 ]
+"$PENUMBRA" missing.pov -q 2> err.txt; rc=$?
+check "missing scene: exit 2" [ "$rc" -eq 2 ]
+check "missing scene: message names the file" grep -q "missing.pov" err.txt
+
+"$PENUMBRA" -q syntax.pov -o syntax.png 2> err.txt; rc=$?
+check "syntax error: exit 2" [ "$rc" -eq 2 ]
+check "syntax error: file:line:col" grep -q "^syntax.pov:2:" err.txt
+check "syntax error: caret line" grep -q '^ *| *\^' err.txt
+check "syntax error: no output written" [ ! -e syntax.png ]
+echo "precious" > keep.png
+"$PENUMBRA" -q syntax.pov -o keep.png 2> /dev/null
+check "syntax error: existing output not clobbered" grep -q precious keep.png
+check "no temporary files left" sh -c '! ls -a | grep -q "^\.keep"'
+
+"$PENUMBRA" -q unclosed.pov 2> err.txt; rc=$?
+check "unclosed brace: exit 2" [ "$rc" -eq 2 ]
+check "unclosed brace: says where it opened" grep -q "'}' expected (to close '{' at line 1)" err.txt
+
+"$PENUMBRA" -q good.pov +W32 +H24 -o nodir/out.png 2> err.txt; rc=$?
+check "unwritable output: exit 3" [ "$rc" -eq 3 ]
+check "unwritable output: message names the file" grep -q "nodir/out.png" err.txt
+
+"$PENUMBRA" -q good.pov +W32 +H24; rc=$?
+check "default output is the scene name with .png" sh -c "[ $rc -eq 0 ] && [ -s good.png ]"
+"$PENUMBRA" -q good.pov +W32 +H24 +FE; rc=$?
+check "+FE writes good.exr" sh -c "[ $rc -eq 0 ] && [ -s good.exr ]"
+"$PENUMBRA" -q good.pov +W32 +H24 -o viaext.ppm; rc=$?
+check "format from the suffix (.ppm)" sh -c "[ $rc -eq 0 ] && head -c 2 viaext.ppm | grep -q P6"
+
+cat > render.ini <<'INI'
+; an INI file as POV-Ray reads them
+Input_File_Name=good.pov
+Output_File_Name=fromini.png
+Width=40
+Height=30
+INI
+"$PENUMBRA" -q render.ini; rc=$?
+check "INI file: renders" sh -c "[ $rc -eq 0 ] && [ -s fromini.png ]"
+check "INI file: size 40x30" sh -c "\"$PENUMBRA_COMPARE\" fromini.png fromini.png | grep -q size=40x30"
+"$PENUMBRA" -q good.pov +W32 +H24 +WT1 -o t1.png && "$PENUMBRA" -q good.pov +W32 +H24 --threads 2 -o t2.png
+check "1 and 2 threads give the same bytes" cmp -s t1.png t2.png
+"$PENUMBRA" good.pov +W32 +H24 -o stats.png 2> stats.txt
+check "statistics on stderr" grep -qi "rays" stats.txt
+finish

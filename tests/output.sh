@@ -1,0 +1,26 @@
+#!/bin/sh
+# output.sh — every output format from the command line: PNG 8/16-bit, OpenEXR half/float
+# (checked by exrheader when installed), PPM; the files read back with penumbra-compare.
+. "$top_srcdir/tests/lib.sh"
+cd "$scratch"
+scene="$top_srcdir/tests/render/basic.pov"
+"$PENUMBRA" -q "$scene" +W64 +H48 +FN -o a8.png; r1=$?
+"$PENUMBRA" -q "$scene" +W64 +H48 +FN16 -o a16.png; r2=$?
+"$PENUMBRA" -q "$scene" +W64 +H48 +FE -o ah.exr; r3=$?
+"$PENUMBRA" -q "$scene" +W64 +H48 --format exr --exr-float -o af.exr; r4=$?
+"$PENUMBRA" -q "$scene" +W64 +H48 +FP -o a.ppm; r5=$?
+check "all five renders succeed" [ "$r1$r2$r3$r4$r5" = 00000 ]
+check "PNG 8-bit header" sh -c "od -An -tx1 -j24 -N1 a8.png | grep -q 08"
+check "PNG 16-bit header" sh -c "od -An -tx1 -j24 -N1 a16.png | grep -q 10"
+check "PPM header" sh -c "head -c 2 a.ppm | grep -q P6"
+if command -v exrheader >/dev/null 2>&1; then
+  check "exrheader accepts the half EXR" sh -c "exrheader ah.exr | grep -q 'R, 16-bit floating-point'"
+  check "exrheader accepts the float EXR" sh -c "exrheader af.exr | grep -q 'R, 32-bit floating-point'"
+else
+  echo "# exrheader not installed (Debian package openexr): header checks skipped"
+fi
+for f in a16.png a.ppm ah.exr; do
+  out=$("$PENUMBRA_COMPARE" a8.png "$f"); echo "# a8.png vs $f: $out"
+  check "a8.png and $f agree (PSNR >= 45 dB)" "$PENUMBRA_COMPARE" a8.png "$f" --psnr-min 45
+done
+finish

@@ -1,0 +1,21 @@
+#!/bin/sh
+# parse.sh — data-driven front-end cases in tests/parse/: NAME.pov with NAME.out (the exact
+# messages the scene prints with #debug, exit status 0) or NAME.err (the exact diagnostics,
+# caret lines included, exit status 2). Scenes are evaluated with --dump-scene (no render).
+. "$top_srcdir/tests/lib.sh"
+cd "$top_srcdir/tests/parse"
+for pov in *.pov; do
+  name=${pov%.pov}
+  "$PENUMBRA" --dump-scene "$pov" > "$scratch/$name.dump" 2> "$scratch/$name.stderr"
+  rc=$?
+  if [ -f "$name.err" ]; then
+    if [ "$rc" -eq 2 ] && cmp -s "$name.err" "$scratch/$name.stderr"; then ok "$name: expected diagnostic"
+    else not_ok "$name: exit $rc, diagnostic differs:"; diff "$name.err" "$scratch/$name.stderr" | sed 's/^/#   /'; fi
+  elif [ -f "$name.out" ]; then
+    if [ "$rc" -eq 0 ] && cmp -s "$name.out" "$scratch/$name.stderr"; then ok "$name: expected output"
+    else not_ok "$name: exit $rc, output differs:"; diff "$name.out" "$scratch/$name.stderr" | sed 's/^/#   /'; fi
+  else
+    not_ok "$name: has neither $name.out nor $name.err"
+  fi
+done
+finish

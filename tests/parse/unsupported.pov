@@ -1,0 +1,1 @@
+isosurface { function { x * x + y * y - 1 } }
