@@ -3,7 +3,7 @@
 # (checked by exrheader when installed), PPM; the files read back with penumbra-compare.
 . "$top_srcdir/tests/lib.sh"
 cd "$scratch"
-scene="$top_srcdir/tests/render/basic.pov"
+scene="$top_srcdir/tests/scenes/basic.pov"
 "$PENUMBRA" -q "$scene" +W64 +H48 +FN -o a8.png; r1=$?
 "$PENUMBRA" -q "$scene" +W64 +H48 +FN16 -o a16.png; r2=$?
 "$PENUMBRA" -q "$scene" +W64 +H48 +FE -o ah.exr; r3=$?

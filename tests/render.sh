@@ -1,5 +1,5 @@
 #!/bin/sh
-# render.sh — penumbra against POV-Ray 3.7 on the scenes in tests/render/ and scenes/demo.pov,
+# render.sh — penumbra against POV-Ray 3.7 on the scenes in tests/scenes/ and scenes/demo.pov,
 # both without anti-aliasing, at 160x120. Metric: PSNR of the 8-bit sRGB images; a scene
 # passes at PSNR >= 35 dB. Skipped (77) when povray is not installed.
 . "$top_srcdir/tests/lib.sh"
@@ -12,7 +12,7 @@ if [ -z "$POVRAY" ]; then
 fi
 cd "$scratch"
 threshold=35
-for scene in "$top_srcdir"/tests/render/*.pov "$top_srcdir/scenes/demo.pov"; do
+for scene in "$top_srcdir"/tests/scenes/*.pov "$top_srcdir/scenes/demo.pov"; do
   name=$(basename "$scene" .pov)
   "$POVRAY" +I"$scene" +O"pov_$name.png" +W160 +H120 -A -D -V +FN8 -GA \
     +L"$(dirname "$scene")" > "pov_$name.log" 2>&1 || { not_ok "$name: povray failed"; cat "pov_$name.log"; continue; }
