@@ -551,16 +551,24 @@ static void predefine(pn_eval *ev) {
   pn_eval_assign(ev, "penumbra", pn_value_float(0.1), false);
 }
 
-int pn_eval_scene(const char *path, const pn_eval_opts *opts, pn_scene *scene) {
+/* Read and parse the scene file; NULL after reporting the problem. */
+static pn_ast *load_scene(const char *path, bool dump, const pn_source **src_out) {
   pn_loc none = {NULL, 0, 0};
   pn_source *src = pn_source_load(path, NULL, none);
   if (!src) {
     pn_diag_error(none, "cannot read scene file '%s': %s", path, strerror(errno));
-    return 2;
+    return NULL;
   }
   pn_ast *root = pn_parse_source(src);
+  if (root && dump) pn_ast_dump(root, 0, stdout);
+  if (src_out) *src_out = src;
+  return root;
+}
+
+int pn_eval_scene(const char *path, const pn_eval_opts *opts, pn_scene *scene) {
+  const pn_source *src = NULL;
+  pn_ast *root = load_scene(path, opts->dump_ast, &src);
   if (!root) return 2;
-  if (opts->dump_ast) pn_ast_dump(root, 0, stdout);
   pn_eval *ev = pn_arena_alloc(sizeof *ev);
   ev->opts = opts;
   ev->scene = scene;
@@ -587,14 +595,5 @@ int pn_eval_scene(const char *path, const pn_eval_opts *opts, pn_scene *scene) {
 }
 
 int pn_eval_parse_only(const char *path, bool dump) {
-  pn_loc none = {NULL, 0, 0};
-  pn_source *src = pn_source_load(path, NULL, none);
-  if (!src) {
-    pn_diag_error(none, "cannot read scene file '%s': %s", path, strerror(errno));
-    return 2;
-  }
-  pn_ast *root = pn_parse_source(src);
-  if (!root) return 2;
-  if (dump) pn_ast_dump(root, 0, stdout);
-  return 0;
+  return load_scene(path, dump, NULL) ? 0 : 2;
 }
