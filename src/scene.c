@@ -11,6 +11,11 @@ void pn_camera_default(pn_camera *c) {
   c->direction = pn_v3(0, 0, 1);
   c->up = pn_v3(0, 1, 0);
   c->right = pn_v3(1.33, 0, 0);
+  c->confidence = 0.9;
+  c->variance = 1.0 / 128.0;
+  c->shutter_open = 0.0;
+  c->shutter_close = 1.0;
+  c->shutter = PN_SHUTTER_BOX;
 }
 
 void pn_finish_default(pn_finish *f) {
@@ -23,6 +28,8 @@ void pn_finish_default(pn_finish *f) {
   f->phong_size = 40.0;
   f->specular = 0.0;
   f->roughness = 0.05;
+  f->reflection_falloff = 1.0;
+  f->reflection_exponent = 1.0;
 }
 
 void pn_scene_init(pn_scene *scene) {
@@ -30,6 +37,7 @@ void pn_scene_init(pn_scene *scene) {
   pn_camera_default(&scene->camera);
   scene->globals.assumed_gamma = 0.0;
   scene->globals.max_trace_level = 5;
+  scene->globals.adc_bailout = 1.0 / 255.0;
   scene->globals.ambient_light = pn_rgb_make(1, 1, 1);
   scene->version = 3.7;
 }
@@ -124,6 +132,9 @@ static void pigment(FILE *f, const pn_pigment *p, int depth) {
   case PN_PATTERN_CHECKER:
     fputs(" checker", f);
     break;
+  default:
+    fprintf(f, " pattern %d", (int)p->pattern);
+    break;
   }
   if (p->has_xform) xform(f, &p->xform, true);
   fputc('\n', f);
@@ -185,6 +196,10 @@ static void object(FILE *f, const pn_object *o) {
     fputs("box", f);
     v3(f, "corner1", pn_v3(p[0], p[1], p[2]));
     v3(f, "corner2", pn_v3(p[3], p[4], p[5]));
+    break;
+  default:
+    fprintf(f, "shape %d p", (int)o->shape);
+    for (int i = 0; i < 18; i++) { fputc(' ', f); num(f, p[i]); }
     break;
   }
   flags(f, o->flags);

@@ -212,10 +212,8 @@ pn_rgb pn_shade_ray(const pn_render_scene *rs, const pn_ray *ray, pn_shade_ctx *
   pn_vec3 d = pn_v3_norm(ray->dir);
   if (pn_v3_dot(n, d) > 0.0) n = pn_v3_neg(n);   /* face the incoming ray */
 
-  static const pn_finish fallback_finish = {{0.1, 0.1, 0.1}, {0, 0, 0}, 0.6, 1, 0, 40, 0,
-                                            0.05, {NULL, 0, 0}};
   const pn_texture *tex = obj->texture;
-  const pn_finish *f = tex && tex->finish ? tex->finish : &fallback_finish;
+  const pn_finish *f = tex->finish;
   pn_color5 pc = pn_pigment_eval(tex ? tex->pigment : NULL, p);
   pn_rgb pig = pn_color5_rgb(&pc);
 

@@ -42,7 +42,7 @@ static inline const pn_shape_ops *pn_shape_ops_of(pn_shape_kind kind) {
   case PN_SHAPE_SPHERE: return &pn_shape_sphere_ops;
   case PN_SHAPE_PLANE: return &pn_shape_plane_ops;
   case PN_SHAPE_BOX: return &pn_shape_box_ops;
+  default: return NULL;
   }
-  return NULL;
 }
 #endif
