@@ -20,13 +20,21 @@ FRONT = \
 	src/arena.c src/arena.h src/value.c src/value.h src/eval.h src/eval.c src/eval_expr.c src/eval_func.c \
 	src/eval_scene.c src/eval_texture.c src/include.c src/include.h
 
-# --- scene entities and the renderer
-CORE = \
-	src/vec.h src/xform.c src/xform.h src/color.h \
-	src/scene.c src/scene.h \
+# --- scene entities
+CORE = src/vec.h src/xform.c src/xform.h src/color.h src/scene.c src/scene.h
+
+# --- geometry and acceleration (issue 4): shapes, CSG, BVH, ray queries
+GEOM = \
 	src/shape.h src/shape_sphere.c src/shape_plane.c src/shape_box.c \
+	src/trace.c src/trace.h
+
+# --- shading (issue 5): patterns, textures, lighting
+SHADING = \
+	src/texture.c src/texture.h src/shade.c src/shade.h
+
+# --- sampling and the render loop (issue 6)
+SAMPLING = \
 	src/camera.c src/camera.h src/sampler.c src/sampler.h \
-	src/texture.c src/texture.h src/shade.c src/shade.h \
 	src/render.c src/render.h src/progress.c src/progress.h
 
 # --- images in and out
@@ -34,7 +42,8 @@ IMAGE = \
 	src/image.c src/image.h src/write_png.c src/write_exr.c src/write_ppm.c \
 	src/read_image.c src/compare.c src/compare.h
 
-libpenumbra_a_SOURCES = $(FRONT) $(CORE) $(IMAGE) src/options.c src/options.h
+libpenumbra_a_SOURCES = $(FRONT) $(CORE) $(GEOM) $(SHADING) $(SAMPLING) $(IMAGE) \
+	src/options.c src/options.h
 nodist_libpenumbra_a_SOURCES = grammar/parser.c grammar/parser.h grammar/scanner.c
 
 src_penumbra_SOURCES = src/main.c
@@ -53,8 +62,15 @@ grammar/scanner.c: $(srcdir)/grammar/scanner.l grammar/parser.h
 grammar/libpenumbra_a-scanner.$(OBJEXT): CFLAGS += -Wno-unused-function -Wno-sign-compare
 
 # --- tests
-check_PROGRAMS = tests/unit/test_math tests/unit/test_image tests/unit/test_options \
-	tests/unit/test_sampler tests/unit/test_render
+# unit tests, by area (each area adds its own programs to its line)
+FRONT_TESTS = tests/unit/test_options
+CORE_TESTS = tests/unit/test_math
+GEOM_TESTS = tests/unit/test_render
+SHADING_TESTS =
+SAMPLING_TESTS = tests/unit/test_sampler
+IMAGE_TESTS = tests/unit/test_image
+check_PROGRAMS = $(FRONT_TESTS) $(CORE_TESTS) $(GEOM_TESTS) $(SHADING_TESTS) \
+	$(SAMPLING_TESTS) $(IMAGE_TESTS)
 tests_unit_test_math_SOURCES = tests/unit/test_math.c tests/unit/check.h
 tests_unit_test_image_SOURCES = tests/unit/test_image.c tests/unit/check.h
 tests_unit_test_options_SOURCES = tests/unit/test_options.c tests/unit/check.h
