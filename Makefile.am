@@ -18,7 +18,8 @@ FRONT = \
 	src/keyword.c src/keyword.h src/keywords.def \
 	src/ast.c src/ast.h src/parse.c src/parse.h \
 	src/arena.c src/arena.h src/value.c src/value.h src/eval.h src/eval.c src/eval_expr.c src/eval_func.c \
-	src/eval_scene.c src/eval_texture.c src/include.c src/include.h
+	src/eval_scene.c src/eval_object.c src/eval_mesh.c src/eval_texture.c \
+	src/include.c src/include.h
 
 # --- scene entities
 CORE = src/vec.h src/xform.c src/xform.h src/color.h src/scene.c src/scene.h

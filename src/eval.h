@@ -109,12 +109,23 @@ bool pn_value_to_vec3(const pn_value *v, pn_vec3 *out);
 const pn_ast *pn_eval_bind_macro(pn_eval *ev, const pn_ast *call);  /* pushes a scope */
 const pn_ast *pn_eval_load_include(pn_eval *ev, const pn_ast *node); /* parsed file's items */
 
+/* Objects (eval_object.c, eval_mesh.c). */
+pn_object *pn_eval_object(pn_eval *ev, const pn_ast *block);
+bool pn_eval_is_object_keyword(pn_kw kw);
+void pn_eval_mesh(pn_eval *ev, pn_cursor *c, pn_object *o, bool mesh2);
+void pn_object_transform(pn_object *o, const pn_xform *t);
+pn_object *pn_object_copy(const pn_object *src);
+void pn_object_resolve(pn_eval *ev, pn_object *o, pn_texture *tex, pn_interior *in);
+
 /* Blocks (eval_scene.c, eval_texture.c). */
 pn_value pn_eval_block(pn_eval *ev, const pn_ast *block);  /* a block as a value */
 void pn_eval_statement(pn_eval *ev, const pn_item *it);    /* a top-level item */
 pn_pigment *pn_eval_pigment(pn_eval *ev, const pn_ast *block, const pn_pigment *base);
 pn_finish *pn_eval_finish(pn_eval *ev, const pn_ast *block, const pn_finish *base);
 pn_texture *pn_eval_texture(pn_eval *ev, const pn_ast *block, const pn_texture *base);
+pn_normal *pn_eval_normal(pn_eval *ev, const pn_ast *block, const pn_normal *base);
+pn_interior *pn_eval_interior(pn_eval *ev, const pn_ast *block, const pn_interior *base);
+pn_value pn_eval_map_value(pn_eval *ev, const pn_ast *block);
 pn_pigment *pn_pigment_copy(const pn_pigment *p);
 pn_texture *pn_texture_copy(const pn_texture *t);
 void pn_pigment_transform(pn_pigment *p, const pn_xform *t);

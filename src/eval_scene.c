@@ -65,213 +65,207 @@ bool pn_eval_transform_item(pn_eval *ev, pn_cursor *c, const pn_item *it, pn_xfo
   }
 }
 
-/* ---- objects */
-
-static void object_transform(pn_object *o, const pn_xform *t) {
-  pn_xform_then(&o->xform, t);
-  o->has_xform = !pn_xform_is_identity(&o->xform);
-  if (o->texture) pn_texture_transform(o->texture, t);
-}
-
-static pn_texture *own_texture(pn_eval *ev, pn_object *o) {
-  if (!o->texture) o->texture = pn_texture_copy(ev->default_texture);
-  return o->texture;
-}
-
-static void object_modifier(pn_eval *ev, pn_cursor *c, const pn_item *it, pn_object *o,
-                            const char *what) {
-  pn_xform t;
-  if (pn_eval_transform_item(ev, c, it, &t)) { object_transform(o, &t); return; }
-  if (it->kind == PN_ITEM_BLOCK) {
-    switch (it->kw) {
-    case PN_KW_TEXTURE: o->texture = pn_eval_texture(ev, it->node, o->texture); return;
-    case PN_KW_PIGMENT: {
-      pn_texture *tx = own_texture(ev, o);
-      tx->pigment = pn_eval_pigment(ev, it->node, tx->pigment);
-      return;
-    }
-    case PN_KW_FINISH: {
-      pn_texture *tx = own_texture(ev, o);
-      tx->finish = pn_eval_finish(ev, it->node, tx->finish);
-      return;
-    }
-    default: break;
-    }
-  } else if (it->kind == PN_ITEM_VALUE && it->val.type == PN_V_TEXTURE) {
-    o->texture = pn_texture_copy(it->val.ptr);
-    return;
-  } else if (it->kind == PN_ITEM_WORD) {
-    unsigned flag = 0;
-    switch (it->kw) {
-    case PN_KW_NO_SHADOW: flag = PN_OBJ_NO_SHADOW; break;
-    case PN_KW_NO_IMAGE: flag = PN_OBJ_NO_IMAGE; break;
-    case PN_KW_NO_REFLECTION: flag = PN_OBJ_NO_REFLECTION; break;
-    case PN_KW_HOLLOW: flag = PN_OBJ_HOLLOW; break;
-    case PN_KW_INVERSE: o->flags ^= PN_OBJ_INVERSE; return;
-    default: break;
-    }
-    if (flag) {
-      bool on = pn_cursor_optional_bool(c);
-      o->flags = on ? o->flags | flag : o->flags & ~flag;
-      return;
-    }
-  }
-  if ((it->kind == PN_ITEM_WORD || it->kind == PN_ITEM_BLOCK) &&
-      pn_keyword_class(it->kw) != PN_KWC_UNSUPPORTED) {
-    switch (it->kw) {
-    case PN_KW_INTERIOR: case PN_KW_NORMAL: case PN_KW_BOUNDED_BY: case PN_KW_CLIPPED_BY:
-    case PN_KW_OPEN: case PN_KW_STURM: case PN_KW_MOTION: case PN_KW_DOUBLE_ILLUMINATE:
-      pn_eval_fail(ev, it->loc, "'%s' on objects is not supported by penumbra yet", pn_keyword_name(it->kw));
-    default: break;
-    }
-  }
-  pn_eval_unexpected(ev, it, what);
-}
-
-static pn_object *new_object(pn_shape_kind k, pn_loc loc) {
-  pn_object *o = pn_arena_alloc(sizeof *o);
-  o->shape = k;
-  o->loc = loc;
-  pn_xform_identity(&o->xform);
-  return o;
-}
-
-static pn_object *copy_object(const pn_object *src, pn_loc loc) {
-  pn_object *o = pn_arena_alloc(sizeof *o);
-  *o = *src;
-  if (src->texture) o->texture = pn_texture_copy(src->texture);
-  o->loc = loc;
-  return o;
-}
-
-static pn_object *eval_object(pn_eval *ev, const pn_ast *block) {
-  pn_cursor c;
-  pn_cursor_init(&c, ev, block->a);
-  pn_object *o = NULL;
-  const char *what = pn_keyword_name(block->kw);
-  switch (block->kw) {
-  case PN_KW_SPHERE: {
-    o = new_object(PN_SHAPE_SPHERE, block->loc);
-    pn_vec3 ctr = pn_cursor_vector(&c, "the centre of the sphere");
-    o->p[0] = ctr.x; o->p[1] = ctr.y; o->p[2] = ctr.z;
-    o->p[3] = pn_cursor_float(&c, "the radius of the sphere");
-    break;
-  }
-  case PN_KW_PLANE: {
-    o = new_object(PN_SHAPE_PLANE, block->loc);
-    pn_item at = pn_cursor_peek(&c);
-    pn_vec3 n = pn_cursor_vector(&c, "the normal of the plane");
-    if (pn_v3_len(n) == 0) pn_eval_fail(ev, at.loc, "the plane's normal is a zero vector");
-    double len = pn_v3_len(n);
-    n = pn_v3_scale(n, 1.0 / len);
-    o->p[0] = n.x; o->p[1] = n.y; o->p[2] = n.z;
-    o->p[3] = pn_cursor_float(&c, "the plane's distance from the origin");
-    break;
-  }
-  case PN_KW_BOX: {
-    o = new_object(PN_SHAPE_BOX, block->loc);
-    pn_vec3 a = pn_cursor_vector(&c, "the first corner of the box");
-    pn_vec3 b = pn_cursor_vector(&c, "the second corner of the box");
-    o->p[0] = fmin(a.x, b.x); o->p[1] = fmin(a.y, b.y); o->p[2] = fmin(a.z, b.z);
-    o->p[3] = fmax(a.x, b.x); o->p[4] = fmax(a.y, b.y); o->p[5] = fmax(a.z, b.z);
-    break;
-  }
-  case PN_KW_OBJECT: {
-    pn_item it = pn_cursor_next(&c);
-    if (it.kind == PN_ITEM_VALUE && it.val.type == PN_V_OBJECT) o = copy_object(it.val.ptr, block->loc);
-    else if (it.kind == PN_ITEM_BLOCK) {
-      pn_value v = pn_eval_block(ev, it.node);
-      if (v.type != PN_V_OBJECT) pn_eval_fail(ev, it.loc, "object { } needs an object, found a %s",
-                                              pn_value_type_name(v.type));
-      o = v.ptr;
-    } else if (it.kind == PN_ITEM_VALUE) {
-      pn_eval_fail(ev, it.loc, "object { } needs an object identifier, found a %s",
-                   pn_value_type_name(it.val.type));
-    } else {
-      pn_eval_fail(ev, it.loc, "object { } needs an object identifier");
-    }
-    break;
-  }
-  default:
-    pn_cursor_done(&c);
-    if (pn_keyword_class(block->kw) == PN_KWC_UNSUPPORTED)
-      pn_eval_fail(ev, block->loc, "'%s' is not supported by penumbra", what);
-    pn_eval_fail(ev, block->loc, "'%s' is not supported by penumbra yet", what);
-  }
-  for (pn_item it = pn_cursor_next(&c); it.kind != PN_ITEM_END; it = pn_cursor_next(&c))
-    object_modifier(ev, &c, &it, o, what);
-  pn_cursor_done(&c);
-  return o;
-}
-
 /* ---- camera: placement keywords are gathered, then applied in POV-Ray's order */
 
-static pn_camera *eval_camera(pn_eval *ev, const pn_ast *block) {
-  pn_camera *cam = pn_arena_alloc(sizeof *cam);
-  pn_camera_default(cam);
-  cam->loc = block->loc;
-  pn_vec3 sky = pn_v3(0, 1, 0), look_at = pn_v3(0, 0, 0);
-  bool has_look_at = false;
-  double angle = 0;
+typedef struct camera_build {
+  pn_camera *cam;
+  pn_vec3 sky, look_at;
+  bool has_look_at, has_focal_point;
+  double angle;
   pn_xform xf;
-  pn_xform_identity(&xf);
+} camera_build;
+
+/* focal_blur { aperture A focal_point P [samples [MIN,] MAX] [confidence C] [variance V] }
+ * (penumbra's block form) and the same keywords given directly, as POV-Ray writes them. */
+static bool camera_blur_word(pn_eval *ev, pn_cursor *c, const pn_item *it, camera_build *b) {
+  pn_camera *cam = b->cam;
+  switch (it->kw) {
+  case PN_KW_APERTURE: {
+    pn_item at = pn_cursor_peek(c);
+    cam->aperture = pn_cursor_float(c, "the aperture");
+    if (cam->aperture < 0) pn_eval_fail(ev, at.loc, "the aperture must not be negative");
+    return true;
+  }
+  case PN_KW_FOCAL_POINT:
+    cam->focal_point = pn_cursor_vector(c, "the focal point");
+    b->has_focal_point = true;
+    return true;
+  case PN_KW_BLUR_SAMPLES: case PN_KW_SAMPLES: {
+    int a = (int)pn_cursor_float(c, "the number of blur samples");
+    pn_item more = pn_cursor_peek(c);
+    if (more.kind == PN_ITEM_VALUE && more.val.type == PN_V_FLOAT) {
+      pn_cursor_next(c);
+      cam->blur_samples_min = a;
+      cam->blur_samples_max = (int)more.val.v[0];
+    } else {
+      cam->blur_samples_min = cam->blur_samples_max = a;
+    }
+    return true;
+  }
+  case PN_KW_CONFIDENCE: cam->confidence = pn_cursor_float(c, "the confidence"); return true;
+  case PN_KW_VARIANCE: cam->variance = pn_cursor_float(c, "the variance"); return true;
+  default: return false;
+  }
+}
+
+static void camera_sub_block(pn_eval *ev, const pn_ast *block, camera_build *b) {
   pn_cursor c;
   pn_cursor_init(&c, ev, block->a);
   for (pn_item it = pn_cursor_next(&c); it.kind != PN_ITEM_END; it = pn_cursor_next(&c)) {
-    pn_xform t;
-    if (it.kind == PN_ITEM_VALUE && it.val.type == PN_V_CAMERA) { *cam = *(pn_camera *)it.val.ptr; continue; }
-    if (pn_eval_transform_item(ev, &c, &it, &t)) { pn_xform_then(&xf, &t); continue; }
-    if (it.kind != PN_ITEM_WORD) pn_eval_unexpected(ev, &it, "a camera");
-    switch (it.kw) {
-    case PN_KW_PERSPECTIVE: break;
-    case PN_KW_LOCATION: cam->location = pn_cursor_vector(&c, "the camera location"); break;
-    case PN_KW_LOOK_AT: look_at = pn_cursor_vector(&c, "the point to look at"); has_look_at = true; break;
-    case PN_KW_DIRECTION: cam->direction = pn_cursor_vector(&c, "the camera direction"); break;
-    case PN_KW_RIGHT: cam->right = pn_cursor_vector(&c, "the camera's right vector"); break;
-    case PN_KW_UP: cam->up = pn_cursor_vector(&c, "the camera's up vector"); break;
-    case PN_KW_SKY: sky = pn_cursor_vector(&c, "the sky vector"); break;
-    case PN_KW_ANGLE: {
-      pn_item at = pn_cursor_peek(&c);
-      angle = pn_cursor_float(&c, "the viewing angle");
-      if (angle <= 0 || angle >= 180) pn_eval_fail(ev, at.loc, "the camera angle must be between 0 and 180 degrees");
-      break;
+    if (it.kind != PN_ITEM_WORD) pn_eval_unexpected(ev, &it, pn_keyword_name(block->kw));
+    if (block->kw == PN_KW_FOCAL_BLUR && camera_blur_word(ev, &c, &it, b)) continue;
+    if (block->kw == PN_KW_SHUTTER) {
+      switch (it.kw) {
+      case PN_KW_OPEN: b->cam->shutter_open = pn_cursor_float(&c, "the shutter opening time"); continue;
+      case PN_KW_CLOSE: b->cam->shutter_close = pn_cursor_float(&c, "the shutter closing time"); continue;
+      case PN_KW_BOX: b->cam->shutter = PN_SHUTTER_BOX; continue;
+      case PN_KW_TRIANGLE: b->cam->shutter = PN_SHUTTER_TRIANGLE; continue;
+      default: break;
+      }
     }
-    default:
-      if (pn_keyword_class(it.kw) == PN_KWC_WORD)
-        pn_eval_fail(ev, it.loc, "'%s' in a camera is not supported by penumbra yet", pn_keyword_name(it.kw));
-      pn_eval_unexpected(ev, &it, "a camera");
-    }
+    pn_eval_unexpected(ev, &it, pn_keyword_name(block->kw));
   }
   pn_cursor_done(&c);
-  if (angle > 0) {
-    double len = 0.5 * pn_v3_len(cam->right) / tan(angle * M_PI / 360.0);
-    cam->direction = pn_v3_scale(pn_v3_norm(cam->direction), len);
+  if (b->cam->shutter_close < b->cam->shutter_open)
+    pn_eval_fail(ev, block->loc, "the shutter closes before it opens");
+}
+
+static void camera_word(pn_eval *ev, pn_cursor *c, const pn_item *it, camera_build *b) {
+  pn_camera *cam = b->cam;
+  switch (it->kw) {
+  case PN_KW_PERSPECTIVE: cam->kind = PN_CAMERA_PERSPECTIVE; break;
+  case PN_KW_ORTHOGRAPHIC: cam->kind = PN_CAMERA_ORTHOGRAPHIC; break;
+  case PN_KW_LOCATION: cam->location = pn_cursor_vector(c, "the camera location"); break;
+  case PN_KW_LOOK_AT: b->look_at = pn_cursor_vector(c, "the point to look at"); b->has_look_at = true; break;
+  case PN_KW_DIRECTION: cam->direction = pn_cursor_vector(c, "the camera direction"); break;
+  case PN_KW_RIGHT: cam->right = pn_cursor_vector(c, "the camera's right vector"); break;
+  case PN_KW_UP: cam->up = pn_cursor_vector(c, "the camera's up vector"); break;
+  case PN_KW_SKY: b->sky = pn_cursor_vector(c, "the sky vector"); break;
+  case PN_KW_ANGLE: {
+    pn_item at = pn_cursor_peek(c);
+    b->angle = pn_cursor_float(c, "the viewing angle");
+    if (b->angle <= 0 || b->angle >= 180) pn_eval_fail(ev, at.loc, "the camera angle must be between 0 and 180 degrees");
+    break;
   }
-  if (has_look_at) {
+  default:
+    if (camera_blur_word(ev, c, it, b)) break;
+    if (pn_keyword_class(it->kw) == PN_KWC_UNSUPPORTED) pn_eval_unexpected(ev, it, "a camera");
+    pn_eval_fail(ev, it->loc, "'%s' in a camera is not supported by penumbra", pn_keyword_name(it->kw));
+  }
+}
+
+/* angle, then look_at (keeping the lengths and handedness of direction, right and up), then
+ * the transformations, as POV-Ray 3.7 does. */
+static void camera_finish(pn_eval *ev, camera_build *b, pn_loc loc) {
+  pn_camera *cam = b->cam;
+  if (b->angle > 0 && cam->kind == PN_CAMERA_PERSPECTIVE) {
+    double len = 0.5 * pn_v3_len(cam->right) / tan(b->angle * M_PI / 360.0);
+    cam->direction = pn_v3_scale(pn_v3_norm(cam->direction), len);
+  } else if (b->angle > 0) {
+    /* orthographic: the angle sets the width of the view at the look_at distance */
+    double dist = b->has_look_at ? pn_v3_len(pn_v3_sub(b->look_at, cam->location)) : pn_v3_len(cam->direction);
+    double w = 2.0 * dist * tan(b->angle * M_PI / 360.0), rl = pn_v3_len(cam->right);
+    cam->right = pn_v3_scale(cam->right, w / rl);
+    cam->up = pn_v3_scale(cam->up, w / rl);
+  }
+  if (b->has_look_at) {
     double dl = pn_v3_len(cam->direction), ul = pn_v3_len(cam->up), rl = pn_v3_len(cam->right);
     double hand = pn_v3_dot(pn_v3_cross(cam->up, cam->direction), cam->right);
-    pn_vec3 d = pn_v3_norm(pn_v3_sub(look_at, cam->location));
-    pn_vec3 r = pn_v3_cross(sky, d);
-    if (pn_v3_len(r) == 0) pn_eval_fail(ev, block->loc, "the camera looks along its sky vector");
+    pn_vec3 d = pn_v3_norm(pn_v3_sub(b->look_at, cam->location));
+    pn_vec3 r = pn_v3_cross(b->sky, d);
+    if (pn_v3_len(r) == 0) pn_eval_fail(ev, loc, "the camera looks along its sky vector");
     r = pn_v3_norm(r);
     pn_vec3 u = pn_v3_cross(d, r);
     cam->direction = pn_v3_scale(d, dl);
     cam->right = pn_v3_scale(r, hand > 0 ? rl : -rl);
     cam->up = pn_v3_scale(u, ul);
   }
-  cam->location = pn_xform_point(&xf, cam->location);
-  cam->direction = pn_xform_vector(&xf, cam->direction);
-  cam->right = pn_xform_vector(&xf, cam->right);
-  cam->up = pn_xform_vector(&xf, cam->up);
-  return cam;
+  if (!b->has_focal_point) cam->focal_point = b->has_look_at ? b->look_at : pn_v3_add(cam->location, cam->direction);
+  cam->location = pn_xform_point(&b->xf, cam->location);
+  cam->direction = pn_xform_vector(&b->xf, cam->direction);
+  cam->right = pn_xform_vector(&b->xf, cam->right);
+  cam->up = pn_xform_vector(&b->xf, cam->up);
+  cam->focal_point = pn_xform_point(&b->xf, cam->focal_point);
 }
 
-/* ---- lights and settings */
+static pn_camera *eval_camera(pn_eval *ev, const pn_ast *block) {
+  camera_build b;
+  memset(&b, 0, sizeof b);
+  b.cam = pn_arena_alloc(sizeof *b.cam);
+  pn_camera_default(b.cam);
+  b.cam->loc = block->loc;
+  b.sky = pn_v3(0, 1, 0);
+  pn_xform_identity(&b.xf);
+  pn_cursor c;
+  pn_cursor_init(&c, ev, block->a);
+  for (pn_item it = pn_cursor_next(&c); it.kind != PN_ITEM_END; it = pn_cursor_next(&c)) {
+    pn_xform t;
+    if (it.kind == PN_ITEM_VALUE && it.val.type == PN_V_CAMERA) { *b.cam = *(pn_camera *)it.val.ptr; continue; }
+    if (pn_eval_transform_item(ev, &c, &it, &t)) { pn_xform_then(&b.xf, &t); continue; }
+    if (it.kind == PN_ITEM_BLOCK && (it.kw == PN_KW_FOCAL_BLUR || it.kw == PN_KW_SHUTTER)) {
+      camera_sub_block(ev, it.node, &b);
+      continue;
+    }
+    if (it.kind == PN_ITEM_BLOCK && it.kw == PN_KW_MOTION)
+      pn_eval_fail(ev, it.loc, "'motion' is not supported by penumbra yet");
+    if (it.kind != PN_ITEM_WORD) pn_eval_unexpected(ev, &it, "a camera");
+    camera_word(ev, &c, &it, &b);
+  }
+  pn_cursor_done(&c);
+  camera_finish(ev, &b, block->loc);
+  return b.cam;
+}
+
+/* ---- lights */
+
+static void light_area(pn_eval *ev, pn_cursor *c, pn_light *l, pn_loc loc) {
+  l->axis1 = pn_cursor_vector(c, "the first axis of the area light");
+  l->axis2 = pn_cursor_vector(c, "the second axis of the area light");
+  pn_item at = pn_cursor_peek(c);
+  double n1 = pn_cursor_float(c, "the number of lights along the first axis");
+  double n2 = pn_cursor_float(c, "the number of lights along the second axis");
+  if (n1 < 1 || n2 < 1 || n1 > 1e6 || n2 > 1e6) pn_eval_fail(ev, at.loc, "area_light sizes must be at least 1");
+  l->size1 = (int)n1;
+  l->size2 = (int)n2;
+  (void)loc;
+}
+
+static void light_word(pn_eval *ev, pn_cursor *c, const pn_item *it, pn_light *l) {
+  switch (it->kw) {
+  case PN_KW_SPOTLIGHT: l->kind = PN_LIGHT_SPOT; break;
+  case PN_KW_CYLINDER: l->kind = PN_LIGHT_CYLINDER; break;
+  case PN_KW_PARALLEL: l->parallel = pn_cursor_optional_bool(c); break;
+  case PN_KW_POINT_AT: l->point_at = pn_cursor_vector(c, "the point the light aims at"); break;
+  case PN_KW_RADIUS: l->radius = pn_cursor_float(c, "the radius"); break;
+  case PN_KW_FALLOFF: l->falloff = pn_cursor_float(c, "the falloff"); break;
+  case PN_KW_TIGHTNESS: l->tightness = pn_cursor_float(c, "the tightness"); break;
+  case PN_KW_AREA_LIGHT: light_area(ev, c, l, it->loc); break;
+  case PN_KW_ADAPTIVE: l->adaptive = (int)pn_cursor_float(c, "the adaptive level"); break;
+  case PN_KW_JITTER: l->jitter = pn_cursor_optional_bool(c); break;
+  case PN_KW_CIRCULAR: l->circular = pn_cursor_optional_bool(c); break;
+  case PN_KW_ORIENT: l->orient = pn_cursor_optional_bool(c); break;
+  case PN_KW_AREA_ILLUMINATION: l->area_illumination = pn_cursor_optional_bool(c); break;
+  case PN_KW_FADE_DISTANCE: l->fade_distance = pn_cursor_float(c, "the fade distance"); break;
+  case PN_KW_FADE_POWER: l->fade_power = pn_cursor_float(c, "the fade power"); break;
+  case PN_KW_SHADOWLESS: l->shadowless = pn_cursor_optional_bool(c); break;
+  case PN_KW_MEDIA_INTERACTION: l->media_interaction = pn_cursor_optional_bool(c); break;
+  case PN_KW_MEDIA_ATTENUATION: pn_cursor_optional_bool(c); break;  /* no media in penumbra */
+  default:
+    if (pn_keyword_class(it->kw) == PN_KWC_UNSUPPORTED) pn_eval_unexpected(ev, it, "a light_source");
+    pn_eval_fail(ev, it->loc, "'%s' in a light_source is not supported by penumbra", pn_keyword_name(it->kw));
+  }
+}
 
 static pn_light *eval_light(pn_eval *ev, const pn_ast *block) {
   pn_light *l = pn_arena_alloc(sizeof *l);
   l->loc = block->loc;
   l->color = pn_rgb_make(1, 1, 1);
+  l->point_at = pn_v3(0, 0, 1);
+  l->radius = 30;
+  l->falloff = 45;
+  l->tightness = 10;
+  l->adaptive = -1;
+  l->media_interaction = true;
   pn_cursor c;
   pn_cursor_init(&c, ev, block->a);
   pn_item first = pn_cursor_peek(&c);
@@ -288,9 +282,27 @@ static pn_light *eval_light(pn_eval *ev, const pn_ast *block) {
       l->color = pn_rgb_make(col[0], col[1], col[2]);
     } else if (pn_eval_transform_item(ev, &c, &it, &t)) {
       l->pos = pn_xform_point(&t, l->pos);
-    } else if ((it.kind == PN_ITEM_WORD || it.kind == PN_ITEM_BLOCK) &&
-               pn_keyword_class(it.kw) == PN_KWC_WORD) {
-      pn_eval_fail(ev, it.loc, "'%s' in a light_source is not supported by penumbra yet", pn_keyword_name(it.kw));
+      l->point_at = pn_xform_point(&t, l->point_at);
+      l->axis1 = pn_xform_vector(&t, l->axis1);
+      l->axis2 = pn_xform_vector(&t, l->axis2);
+      if (l->looks_like) pn_object_transform(l->looks_like, &t);
+    } else if (it.kind == PN_ITEM_BLOCK && it.kw == PN_KW_LOOKS_LIKE) {
+      pn_cursor lc;
+      pn_cursor_init(&lc, ev, it.node->a);
+      pn_item o = pn_cursor_next(&lc);
+      if (o.kind == PN_ITEM_BLOCK && pn_eval_is_object_keyword(o.kw)) l->looks_like = pn_eval_object(ev, o.node);
+      else if (o.kind == PN_ITEM_VALUE && o.val.type == PN_V_OBJECT) l->looks_like = pn_object_copy(o.val.ptr);
+      else pn_eval_fail(ev, o.loc, "looks_like needs an object");
+      pn_cursor_done(&lc);
+      /* the object is modelled at the origin and moves with the light */
+      pn_xform to;
+      pn_xform_translate(&to, l->pos);
+      pn_object_transform(l->looks_like, &to);
+      l->looks_like->flags |= PN_OBJ_NO_SHADOW;
+    } else if (it.kind == PN_ITEM_BLOCK && it.kw == PN_KW_MOTION) {
+      pn_eval_fail(ev, it.loc, "'motion' is not supported by penumbra yet");
+    } else if (it.kind == PN_ITEM_WORD) {
+      light_word(ev, &c, &it, l);
     } else {
       pn_eval_unexpected(ev, &it, "a light_source");
     }
@@ -299,41 +311,115 @@ static pn_light *eval_light(pn_eval *ev, const pn_ast *block) {
   return l;
 }
 
+/* ---- global_settings, background, fog, sky_sphere */
+
 static void eval_global_settings(pn_eval *ev, const pn_ast *block) {
   pn_globals *g = &ev->scene->globals;
   pn_cursor c;
   pn_cursor_init(&c, ev, block->a);
   for (pn_item it = pn_cursor_next(&c); it.kind != PN_ITEM_END; it = pn_cursor_next(&c)) {
     if (it.kind != PN_ITEM_WORD && it.kind != PN_ITEM_BLOCK) pn_eval_unexpected(ev, &it, "global_settings");
+    pn_item at = pn_cursor_peek(&c);
     switch (it.kw) {
-    case PN_KW_ASSUMED_GAMMA: {
-      pn_item at = pn_cursor_peek(&c);
+    case PN_KW_ASSUMED_GAMMA:
       g->assumed_gamma = pn_cursor_float(&c, "a gamma value");
       if (g->assumed_gamma <= 0) pn_eval_fail(ev, at.loc, "assumed_gamma must be positive");
       break;
-    }
     case PN_KW_MAX_TRACE_LEVEL: {
-      pn_item at = pn_cursor_peek(&c);
       double v = pn_cursor_float(&c, "a trace level");
       if (v < 1 || v > 256) pn_eval_fail(ev, at.loc, "max_trace_level must be between 1 and 256");
       g->max_trace_level = (int)v;
       break;
     }
+    case PN_KW_ADC_BAILOUT: g->adc_bailout = pn_cursor_float(&c, "the adc_bailout"); break;
     case PN_KW_AMBIENT_LIGHT: {
-      pn_item at = pn_cursor_peek(&c);
       pn_value v = pn_cursor_value(&c, "an ambient light colour");
       double col[5];
       if (!pn_value_to_color(&v, col)) pn_eval_fail(ev, at.loc, "expected a colour");
       g->ambient_light = pn_rgb_make(col[0], col[1], col[2]);
       break;
     }
+    case PN_KW_NOISE_GENERATOR:
+      pn_cursor_float(&c, "the noise generator");
+      pn_diag_warning(it.loc, "noise_generator is ignored: penumbra has one noise function");
+      break;
+    case PN_KW_CHARSET: pn_cursor_next(&c); break;  /* strings are bytes either way */
     default:
-      if (pn_keyword_class(it.kw) == PN_KWC_UNSUPPORTED)
-        pn_eval_fail(ev, it.loc, "'%s' is not supported by penumbra", pn_keyword_name(it.kw));
-      pn_eval_fail(ev, it.loc, "'%s' in global_settings is not supported by penumbra yet", pn_keyword_name(it.kw));
+      if (pn_keyword_class(it.kw) == PN_KWC_UNSUPPORTED) pn_eval_unexpected(ev, &it, "global_settings");
+      pn_eval_fail(ev, it.loc, "'%s' in global_settings is not supported by penumbra", pn_keyword_name(it.kw));
     }
   }
   pn_cursor_done(&c);
+}
+
+static void eval_fog(pn_eval *ev, const pn_ast *block) {
+  pn_fog *f = pn_arena_alloc(sizeof *f);
+  f->type = 1;
+  f->turb_depth = 0.5;
+  f->up = pn_v3(0, 1, 0);
+  f->loc = block->loc;
+  pn_xform_identity(&f->xform);
+  pn_cursor c;
+  pn_cursor_init(&c, ev, block->a);
+  for (pn_item it = pn_cursor_next(&c); it.kind != PN_ITEM_END; it = pn_cursor_next(&c)) {
+    pn_xform t;
+    if (it.kind == PN_ITEM_VALUE && pn_value_to_color(&it.val, f->color.c)) continue;
+    if (pn_eval_transform_item(ev, &c, &it, &t)) { pn_xform_then(&f->xform, &t); continue; }
+    if (it.kind != PN_ITEM_WORD) pn_eval_unexpected(ev, &it, "a fog");
+    switch (it.kw) {
+    case PN_KW_FOG_TYPE: f->type = (int)pn_cursor_float(&c, "the fog type"); break;
+    case PN_KW_DISTANCE: f->distance = pn_cursor_float(&c, "the fog distance"); break;
+    case PN_KW_TURBULENCE: f->turbulence = pn_cursor_vector(&c, "the turbulence"); break;
+    case PN_KW_TURB_DEPTH: f->turb_depth = pn_cursor_float(&c, "the turbulence depth"); break;
+    case PN_KW_FOG_OFFSET: f->offset = pn_cursor_float(&c, "the fog offset"); break;
+    case PN_KW_FOG_ALT: f->alt = pn_cursor_float(&c, "the fog altitude"); break;
+    case PN_KW_UP: f->up = pn_cursor_vector(&c, "the up vector"); break;
+    case PN_KW_OCTAVES: case PN_KW_OMEGA: case PN_KW_LAMBDA:
+      pn_cursor_float(&c, "a turbulence parameter");
+      break;
+    default: pn_eval_fail(ev, it.loc, "'%s' in a fog is not supported by penumbra", pn_keyword_name(it.kw));
+    }
+  }
+  pn_cursor_done(&c);
+  if (f->type != 1 && f->type != 2) pn_eval_fail(ev, block->loc, "fog_type must be 1 (constant) or 2 (ground)");
+  pn_scene *s = ev->scene;
+  pn_fog **fs = pn_arena_alloc(sizeof *fs * (size_t)(s->n_fogs + 1));
+  if (s->n_fogs) memcpy(fs, s->fogs, sizeof *fs * (size_t)s->n_fogs);
+  fs[s->n_fogs++] = f;
+  s->fogs = fs;
+}
+
+static void eval_sky_sphere(pn_eval *ev, const pn_ast *block) {
+  pn_sky_sphere *k = pn_arena_alloc(sizeof *k);
+  k->emission = pn_rgb_make(1, 1, 1);
+  k->loc = block->loc;
+  pn_xform_identity(&k->xform);
+  pn_cursor c;
+  pn_cursor_init(&c, ev, block->a);
+  for (pn_item it = pn_cursor_next(&c); it.kind != PN_ITEM_END; it = pn_cursor_next(&c)) {
+    pn_xform t;
+    pn_pigment *p = NULL;
+    if (it.kind == PN_ITEM_BLOCK && it.kw == PN_KW_PIGMENT) p = pn_eval_pigment(ev, it.node, NULL);
+    else if (it.kind == PN_ITEM_VALUE && it.val.type == PN_V_PIGMENT) p = pn_pigment_copy(it.val.ptr);
+    if (p) {
+      pn_pigment **ps = pn_arena_alloc(sizeof *ps * (size_t)(k->n_pigments + 1));
+      if (k->n_pigments) memcpy(ps, k->pigments, sizeof *ps * (size_t)k->n_pigments);
+      ps[k->n_pigments++] = p;
+      k->pigments = ps;
+    } else if (pn_eval_transform_item(ev, &c, &it, &t)) {
+      pn_xform_then(&k->xform, &t);
+      for (int i = 0; i < k->n_pigments; i++) pn_pigment_transform(k->pigments[i], &t);
+    } else if (it.kind == PN_ITEM_WORD && it.kw == PN_KW_EMISSION) {
+      pn_value v = pn_cursor_value(&c, "the emission");
+      double col[5];
+      if (!pn_value_to_color(&v, col)) pn_eval_fail(ev, it.loc, "expected a colour");
+      k->emission = pn_rgb_make(col[0], col[1], col[2]);
+    } else {
+      pn_eval_unexpected(ev, &it, "a sky_sphere");
+    }
+  }
+  pn_cursor_done(&c);
+  ev->scene->sky_sphere = k;
 }
 
 static void eval_background(pn_eval *ev, const pn_ast *block) {
@@ -358,7 +444,14 @@ pn_value pn_eval_block(pn_eval *ev, const pn_ast *block) {
   case PN_KW_CAMERA: return pn_value_ptr(PN_V_CAMERA, eval_camera(ev, block));
   case PN_KW_LIGHT_SOURCE: return pn_value_ptr(PN_V_LIGHT, eval_light(ev, block));
   case PN_KW_TRANSFORM: return pn_value_ptr(PN_V_TRANSFORM, pn_eval_transform_block(ev, block));
-  default: return pn_value_ptr(PN_V_OBJECT, eval_object(ev, block));
+  case PN_KW_NORMAL: return pn_value_ptr(PN_V_NORMAL, pn_eval_normal(ev, block, NULL));
+  case PN_KW_INTERIOR: return pn_value_ptr(PN_V_INTERIOR, pn_eval_interior(ev, block, NULL));
+  case PN_KW_COLOR_MAP: case PN_KW_COLOUR_MAP: case PN_KW_PIGMENT_MAP: case PN_KW_NORMAL_MAP:
+  case PN_KW_TEXTURE_MAP:
+    return pn_eval_map_value(ev, block);
+  default:
+    if (pn_eval_is_object_keyword(block->kw)) return pn_value_ptr(PN_V_OBJECT, pn_eval_object(ev, block));
+    pn_eval_fail(ev, block->loc, "'%s { }' cannot be declared", pn_keyword_name(block->kw));
   }
 }
 
@@ -369,11 +462,14 @@ void pn_eval_statement(pn_eval *ev, const pn_item *it) {
   case PN_KW_LIGHT_SOURCE: pn_scene_add_light(ev->scene, eval_light(ev, it->node)); return;
   case PN_KW_GLOBAL_SETTINGS: eval_global_settings(ev, it->node); return;
   case PN_KW_BACKGROUND: eval_background(ev, it->node); return;
+  case PN_KW_FOG: eval_fog(ev, it->node); return;
+  case PN_KW_SKY_SPHERE: eval_sky_sphere(ev, it->node); return;
   case PN_KW_PIGMENT: case PN_KW_FINISH: case PN_KW_TEXTURE: case PN_KW_TRANSFORM:
     pn_eval_fail(ev, it->loc, "a %s cannot stand alone in the scene", pn_keyword_name(it->kw));
   default: {
-    pn_object *o = eval_object(ev, it->node);
-    own_texture(ev, o);
+    if (!pn_eval_is_object_keyword(it->kw)) pn_eval_unexpected(ev, it, "the scene");
+    pn_object *o = pn_eval_object(ev, it->node);
+    pn_object_resolve(ev, o, NULL, NULL);
     pn_scene_add_object(ev->scene, o);
   }
   }

@@ -184,6 +184,9 @@ typedef enum pn_shape_kind {
   PN_SHAPE_INTERSECTION,    /* children */
   PN_SHAPE_DIFFERENCE       /* children: the first minus the others */
 } pn_shape_kind;
+/* CSG nodes keep an identity xform: the evaluator pushes their transformations (and those of
+ * their textures and clipped_by objects) down into the children, so leaves are in world space.
+ * Every leaf has its texture resolved (own, else the nearest CSG ancestor's, else #default). */
 
 enum pn_object_flags {
   PN_OBJ_NO_SHADOW = 1 << 0,
@@ -205,7 +208,7 @@ typedef struct pn_mesh {
   double *uvs;            /* [2 * n_uvs], may be empty */
   size_t n_uvs;
   int *faces;             /* [3 * n_faces] vertex indices */
-  int *face_normals;      /* [3 * n_faces] normal indices, or NULL (flat, or same as faces) */
+  int *face_normals;      /* [3 * n_faces] normal indices (-1: that face is flat), or NULL */
   int *face_uvs;          /* [3 * n_faces] uv indices, or NULL */
   int *face_textures;     /* [3 * n_faces] texture_list indices (one or three per face), or NULL */
   size_t n_faces;

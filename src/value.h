@@ -22,8 +22,13 @@ typedef enum pn_vtype {
   PN_V_LIGHT,      /* ptr: pn_light */
   PN_V_TRANSFORM,  /* ptr: pn_xform */
   PN_V_MACRO,      /* ptr: the #macro node */
-  PN_V_MATRIX      /* ptr: double[12], a 12-component literal for `matrix` */
+  PN_V_MATRIX,     /* ptr: double[12], a 12-component literal for `matrix` */
+  PN_V_NORMAL,     /* ptr: pn_normal */
+  PN_V_INTERIOR,   /* ptr: pn_interior */
+  PN_V_MAP         /* ptr: pn_map; dim: PN_MAP_COLOR, _PIGMENT, _NORMAL or _TEXTURE */
 } pn_vtype;
+
+enum { PN_MAP_COLOR, PN_MAP_PIGMENT, PN_MAP_NORMAL, PN_MAP_TEXTURE };
 
 typedef struct pn_array pn_array;
 typedef struct pn_value {

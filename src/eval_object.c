@@ -1,0 +1,316 @@
+/* eval_object.c — object blocks: every primitive, meshes, CSG, object { IDENT }, and the object
+ * modifiers (transformations, textures, interior, clipped_by, bounded_by, flags).
+ *
+ * Transformations of a CSG node are pushed down into its children (the node's own xform stays
+ * the identity), together with the textures and clipping objects they carry, so the renderer
+ * sees every leaf in world space. Textures are resolved when an object enters the scene:
+ * a leaf without one takes the nearest enclosing CSG node's, else the #default texture.
+ */
+#include <math.h>
+#include <string.h>
+#include "arena.h"
+#include "diag.h"
+#include "eval.h"
+
+static bool is_csg(const pn_object *o) {
+  return o->shape == PN_SHAPE_UNION || o->shape == PN_SHAPE_MERGE ||
+         o->shape == PN_SHAPE_INTERSECTION || o->shape == PN_SHAPE_DIFFERENCE;
+}
+
+void pn_object_transform(pn_object *o, const pn_xform *t) {
+  if (is_csg(o)) {
+    for (int i = 0; i < o->n_children; i++) pn_object_transform(o->children[i], t);
+  } else {
+    pn_xform_then(&o->xform, t);
+    o->has_xform = !pn_xform_is_identity(&o->xform);
+  }
+  if (o->texture) pn_texture_transform(o->texture, t);
+  for (int i = 0; i < o->n_clipped_by; i++) pn_object_transform(o->clipped_by[i], t);
+  if (o->bounded_by) pn_object_transform(o->bounded_by, t);
+}
+
+pn_object *pn_object_copy(const pn_object *src) {
+  pn_object *o = pn_arena_alloc(sizeof *o);
+  *o = *src;
+  if (src->texture) o->texture = pn_texture_copy(src->texture);
+  if (src->n_children) {
+    o->children = pn_arena_alloc(sizeof *o->children * (size_t)src->n_children);
+    for (int i = 0; i < src->n_children; i++) o->children[i] = pn_object_copy(src->children[i]);
+  }
+  if (src->n_clipped_by) {
+    o->clipped_by = pn_arena_alloc(sizeof *o->clipped_by * (size_t)src->n_clipped_by);
+    for (int i = 0; i < src->n_clipped_by; i++) o->clipped_by[i] = pn_object_copy(src->clipped_by[i]);
+  }
+  if (src->bounded_by) o->bounded_by = pn_object_copy(src->bounded_by);
+  return o;   /* meshes and points are shared: they are never changed after evaluation */
+}
+
+void pn_object_resolve(pn_eval *ev, pn_object *o, pn_texture *tex, pn_interior *in) {
+  if (o->texture) tex = o->texture;
+  if (o->interior) in = o->interior;
+  if (!tex) tex = pn_texture_copy(ev->default_texture);
+  o->texture = tex;
+  o->interior = in;
+  for (int i = 0; i < o->n_children; i++) pn_object_resolve(ev, o->children[i], tex, in);
+  for (int i = 0; i < o->n_clipped_by; i++) pn_object_resolve(ev, o->clipped_by[i], tex, in);
+}
+
+/* ---- building blocks */
+
+static pn_object *new_object(pn_shape_kind k, pn_loc loc) {
+  pn_object *o = pn_arena_alloc(sizeof *o);
+  o->shape = k;
+  o->loc = loc;
+  pn_xform_identity(&o->xform);
+  return o;
+}
+
+static void put3(double *p, pn_vec3 v) { p[0] = v.x; p[1] = v.y; p[2] = v.z; }
+
+static pn_texture *own_texture(pn_eval *ev, pn_object *o) {
+  if (!o->texture) o->texture = pn_texture_copy(ev->default_texture);
+  return o->texture;
+}
+
+static pn_object **push_object(pn_object **arr, int *n, pn_object *o) {
+  pn_object **a = pn_arena_alloc(sizeof *a * (size_t)(*n + 1));
+  if (*n) memcpy(a, arr, sizeof *a * (size_t)*n);
+  a[(*n)++] = o;
+  return a;
+}
+
+/* An object given as a block or an identifier, as the argument of clipped_by / bounded_by. */
+static pn_object *object_operand(pn_eval *ev, const pn_item *it) {
+  if (it->kind == PN_ITEM_BLOCK) return pn_eval_object(ev, it->node);
+  if (it->kind == PN_ITEM_VALUE && it->val.type == PN_V_OBJECT) return pn_object_copy(it->val.ptr);
+  return NULL;
+}
+
+static void object_list_block(pn_eval *ev, const pn_ast *block, pn_object *o, bool clip) {
+  pn_cursor c;
+  pn_cursor_init(&c, ev, block->a);
+  for (pn_item it = pn_cursor_next(&c); it.kind != PN_ITEM_END; it = pn_cursor_next(&c)) {
+    pn_object *x = object_operand(ev, &it);
+    if (!x) pn_eval_unexpected(ev, &it, clip ? "clipped_by" : "bounded_by");
+    if (clip) o->clipped_by = push_object(o->clipped_by, &o->n_clipped_by, x);
+    else o->bounded_by = x;
+  }
+  pn_cursor_done(&c);
+}
+
+static bool object_flag(pn_cursor *c, const pn_item *it, pn_object *o) {
+  unsigned flag = 0;
+  switch (it->kw) {
+  case PN_KW_NO_SHADOW: flag = PN_OBJ_NO_SHADOW; break;
+  case PN_KW_NO_IMAGE: flag = PN_OBJ_NO_IMAGE; break;
+  case PN_KW_NO_REFLECTION: flag = PN_OBJ_NO_REFLECTION; break;
+  case PN_KW_HOLLOW: flag = PN_OBJ_HOLLOW; break;
+  case PN_KW_DOUBLE_ILLUMINATE: flag = PN_OBJ_DOUBLE_ILLUMINATE; break;
+  case PN_KW_OPEN: flag = PN_OBJ_OPEN; break;
+  case PN_KW_STURM: flag = PN_OBJ_STURM; break;
+  case PN_KW_INVERSE: o->flags ^= PN_OBJ_INVERSE; return true;
+  default: return false;
+  }
+  bool on = pn_cursor_optional_bool(c);
+  o->flags = on ? o->flags | flag : o->flags & ~flag;
+  return true;
+}
+
+/* One modifier of an object; false when the item is none. */
+static bool object_modifier(pn_eval *ev, pn_cursor *c, const pn_item *it, pn_object *o,
+                            bool *textured) {
+  pn_xform t;
+  if (pn_eval_transform_item(ev, c, it, &t)) { pn_object_transform(o, &t); return true; }
+  if (it->kind == PN_ITEM_WORD) return object_flag(c, it, o);
+  if (it->kind == PN_ITEM_VALUE) {
+    switch (it->val.type) {
+    case PN_V_TEXTURE: o->texture = pn_texture_copy(it->val.ptr); return true;
+    case PN_V_INTERIOR: o->interior = it->val.ptr; return true;
+    default: return false;
+    }
+  }
+  if (it->kind != PN_ITEM_BLOCK) return false;
+  switch (it->kw) {
+  case PN_KW_TEXTURE: {
+    pn_texture *layer = pn_eval_texture(ev, it->node, NULL);
+    /* a second texture block in the same object layers over the first, as in POV-Ray */
+    if (*textured && o->texture) layer->layer = o->texture;
+    o->texture = layer;
+    *textured = true;
+    return true;
+  }
+  case PN_KW_PIGMENT: {
+    pn_texture *tx = own_texture(ev, o);
+    tx->pigment = pn_eval_pigment(ev, it->node, tx->pigment);
+    return true;
+  }
+  case PN_KW_FINISH: {
+    pn_texture *tx = own_texture(ev, o);
+    tx->finish = pn_eval_finish(ev, it->node, tx->finish);
+    return true;
+  }
+  case PN_KW_NORMAL: {
+    pn_texture *tx = own_texture(ev, o);
+    tx->normal = pn_eval_normal(ev, it->node, tx->normal);
+    return true;
+  }
+  case PN_KW_INTERIOR: o->interior = pn_eval_interior(ev, it->node, o->interior); return true;
+  case PN_KW_CLIPPED_BY: object_list_block(ev, it->node, o, true); return true;
+  case PN_KW_BOUNDED_BY: object_list_block(ev, it->node, o, false); return true;
+  case PN_KW_MOTION:
+    pn_eval_fail(ev, it->loc, "'motion' is not supported by penumbra yet");
+  default: return false;
+  }
+}
+
+/* ---- shapes */
+
+static void shape_sphere(pn_cursor *c, pn_object *o) {
+  put3(o->p, pn_cursor_vector(c, "the centre of the sphere"));
+  o->p[3] = pn_cursor_float(c, "the radius of the sphere");
+}
+
+static void shape_plane(pn_eval *ev, pn_cursor *c, pn_object *o) {
+  pn_item at = pn_cursor_peek(c);
+  pn_vec3 n = pn_cursor_vector(c, "the normal of the plane");
+  if (pn_v3_len(n) == 0) pn_eval_fail(ev, at.loc, "the plane's normal is a zero vector");
+  put3(o->p, pn_v3_norm(n));
+  o->p[3] = pn_cursor_float(c, "the plane's distance from the origin") ;
+  /* POV-Ray scales the distance with the normal's length: plane { 2*y, 1 } lies at y = 1 */
+}
+
+static void shape_box(pn_cursor *c, pn_object *o) {
+  pn_vec3 a = pn_cursor_vector(c, "the first corner of the box");
+  pn_vec3 b = pn_cursor_vector(c, "the second corner of the box");
+  put3(o->p, pn_v3(fmin(a.x, b.x), fmin(a.y, b.y), fmin(a.z, b.z)));
+  put3(o->p + 3, pn_v3(fmax(a.x, b.x), fmax(a.y, b.y), fmax(a.z, b.z)));
+}
+
+static void shape_cylinder(pn_eval *ev, pn_cursor *c, pn_object *o, pn_loc loc) {
+  pn_vec3 a = pn_cursor_vector(c, "the base point of the cylinder");
+  pn_vec3 b = pn_cursor_vector(c, "the cap point of the cylinder");
+  put3(o->p, a);
+  put3(o->p + 3, b);
+  o->p[6] = pn_cursor_float(c, "the radius of the cylinder");
+  if (pn_v3_len(pn_v3_sub(a, b)) == 0) pn_eval_fail(ev, loc, "the cylinder's base and cap are the same point");
+}
+
+static void shape_cone(pn_eval *ev, pn_cursor *c, pn_object *o, pn_loc loc) {
+  pn_vec3 a = pn_cursor_vector(c, "the base point of the cone");
+  put3(o->p, a);
+  o->p[3] = pn_cursor_float(c, "the base radius of the cone");
+  pn_vec3 b = pn_cursor_vector(c, "the cap point of the cone");
+  put3(o->p + 4, b);
+  o->p[7] = pn_cursor_float(c, "the cap radius of the cone");
+  if (pn_v3_len(pn_v3_sub(a, b)) == 0) pn_eval_fail(ev, loc, "the cone's base and cap are the same point");
+}
+
+static void shape_torus(pn_cursor *c, pn_object *o) {
+  o->p[0] = pn_cursor_float(c, "the major radius of the torus");
+  o->p[1] = pn_cursor_float(c, "the minor radius of the torus");
+}
+
+static void shape_disc(pn_eval *ev, pn_cursor *c, pn_object *o) {
+  put3(o->p, pn_cursor_vector(c, "the centre of the disc"));
+  pn_item at = pn_cursor_peek(c);
+  pn_vec3 n = pn_cursor_vector(c, "the normal of the disc");
+  if (pn_v3_len(n) == 0) pn_eval_fail(ev, at.loc, "the disc's normal is a zero vector");
+  put3(o->p + 3, pn_v3_norm(n));
+  o->p[6] = pn_cursor_float(c, "the radius of the disc");
+  pn_item more = pn_cursor_peek(c);
+  if (more.kind == PN_ITEM_VALUE && more.val.type == PN_V_FLOAT) o->p[7] = pn_cursor_float(c, "the hole radius");
+}
+
+static void shape_triangle(pn_cursor *c, pn_object *o, bool smooth) {
+  for (int i = 0; i < 3; i++) {
+    put3(o->p + (smooth ? 6 * i : 3 * i), pn_cursor_vector(c, "a corner of the triangle"));
+    if (smooth) put3(o->p + 6 * i + 3, pn_cursor_vector(c, "a corner normal of the triangle"));
+  }
+}
+
+static void shape_polygon(pn_eval *ev, pn_cursor *c, pn_object *o) {
+  pn_item at = pn_cursor_peek(c);
+  double n = pn_cursor_float(c, "the number of points of the polygon");
+  if (n < 3 || n > 1e7 || n != floor(n)) pn_eval_fail(ev, at.loc, "a polygon needs a whole number of points, at least 3");
+  o->n_points = (int)n;
+  o->points = pn_arena_alloc(sizeof *o->points * (size_t)o->n_points);
+  for (int i = 0; i < o->n_points; i++) {
+    pn_item pt = pn_cursor_peek(c);
+    pn_value v = pn_cursor_value(c, "a point of the polygon");
+    if (v.type != PN_V_VECTOR) pn_eval_fail(ev, pt.loc, "expected a point of the polygon (a vector)");
+    o->points[i] = pn_v3(v.v[0], v.v[1], v.dim > 2 ? v.v[2] : 0.0);
+  }
+}
+
+/* ---- the object block */
+
+pn_object *pn_eval_object(pn_eval *ev, const pn_ast *block) {
+  pn_cursor c;
+  pn_cursor_init(&c, ev, block->a);
+  pn_object *o = NULL;
+  const char *what = pn_keyword_name(block->kw);
+  pn_loc loc = block->loc;
+  switch (block->kw) {
+  case PN_KW_SPHERE: o = new_object(PN_SHAPE_SPHERE, loc); shape_sphere(&c, o); break;
+  case PN_KW_PLANE: o = new_object(PN_SHAPE_PLANE, loc); shape_plane(ev, &c, o); break;
+  case PN_KW_BOX: o = new_object(PN_SHAPE_BOX, loc); shape_box(&c, o); break;
+  case PN_KW_CYLINDER: o = new_object(PN_SHAPE_CYLINDER, loc); shape_cylinder(ev, &c, o, loc); break;
+  case PN_KW_CONE: o = new_object(PN_SHAPE_CONE, loc); shape_cone(ev, &c, o, loc); break;
+  case PN_KW_TORUS: o = new_object(PN_SHAPE_TORUS, loc); shape_torus(&c, o); break;
+  case PN_KW_DISC: o = new_object(PN_SHAPE_DISC, loc); shape_disc(ev, &c, o); break;
+  case PN_KW_TRIANGLE: o = new_object(PN_SHAPE_TRIANGLE, loc); shape_triangle(&c, o, false); break;
+  case PN_KW_SMOOTH_TRIANGLE:
+    o = new_object(PN_SHAPE_SMOOTH_TRIANGLE, loc);
+    shape_triangle(&c, o, true);
+    break;
+  case PN_KW_POLYGON: o = new_object(PN_SHAPE_POLYGON, loc); shape_polygon(ev, &c, o); break;
+  case PN_KW_MESH: case PN_KW_MESH2:
+    o = new_object(PN_SHAPE_MESH, loc);
+    pn_eval_mesh(ev, &c, o, block->kw == PN_KW_MESH2);
+    break;
+  case PN_KW_UNION: o = new_object(PN_SHAPE_UNION, loc); break;
+  case PN_KW_MERGE: o = new_object(PN_SHAPE_MERGE, loc); break;
+  case PN_KW_INTERSECTION: o = new_object(PN_SHAPE_INTERSECTION, loc); break;
+  case PN_KW_DIFFERENCE: o = new_object(PN_SHAPE_DIFFERENCE, loc); break;
+  case PN_KW_OBJECT: {
+    pn_item it = pn_cursor_next(&c);
+    o = object_operand(ev, &it);
+    if (!o && it.kind == PN_ITEM_VALUE)
+      pn_eval_fail(ev, it.loc, "object { } needs an object, found a %s", pn_value_type_name(it.val.type));
+    if (!o) pn_eval_fail(ev, it.loc, "object { } needs an object identifier or an object");
+    o->loc = loc;
+    break;
+  }
+  default:
+    pn_cursor_done(&c);
+    if (pn_keyword_class(block->kw) == PN_KWC_UNSUPPORTED)
+      pn_eval_fail(ev, loc, "'%s' is not supported by penumbra", what);
+    pn_eval_fail(ev, loc, "'%s { }' is not an object", what);
+  }
+  bool csg = is_csg(o), textured = false;
+  for (pn_item it = pn_cursor_next(&c); it.kind != PN_ITEM_END; it = pn_cursor_next(&c)) {
+    if (csg) {
+      if (it.kind == PN_ITEM_BLOCK && it.kw == PN_KW_LIGHT_SOURCE)
+        pn_eval_fail(ev, it.loc, "light sources inside CSG are not supported by penumbra yet");
+      pn_object *child = it.kind == PN_ITEM_BLOCK && pn_eval_is_object_keyword(it.kw)
+                             ? pn_eval_object(ev, it.node) : NULL;
+      if (child) { o->children = push_object(o->children, &o->n_children, child); continue; }
+    }
+    if (!object_modifier(ev, &c, &it, o, &textured)) pn_eval_unexpected(ev, &it, what);
+  }
+  pn_cursor_done(&c);
+  if (csg && o->n_children == 0) pn_diag_warning(loc, "this %s has no objects", what);
+  return o;
+}
+
+bool pn_eval_is_object_keyword(pn_kw kw) {
+  switch (kw) {
+  case PN_KW_SPHERE: case PN_KW_PLANE: case PN_KW_BOX: case PN_KW_CYLINDER: case PN_KW_CONE:
+  case PN_KW_TORUS: case PN_KW_DISC: case PN_KW_TRIANGLE: case PN_KW_SMOOTH_TRIANGLE:
+  case PN_KW_POLYGON: case PN_KW_MESH: case PN_KW_MESH2: case PN_KW_UNION: case PN_KW_MERGE:
+  case PN_KW_INTERSECTION: case PN_KW_DIFFERENCE: case PN_KW_OBJECT:
+    return true;
+  default:
+    return pn_keyword_class(kw) == PN_KWC_UNSUPPORTED;
+  }
+}
