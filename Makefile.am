@@ -31,7 +31,9 @@ GEOM = \
 
 # --- shading (issue 5): patterns, textures, lighting
 SHADING = \
-	src/texture.c src/texture.h src/shade.c src/shade.h
+	src/texture.c src/texture.h src/shade.c src/shade.h \
+	src/noise.c src/noise.h src/noise_perm.inc src/pattern.c src/pattern.h \
+	src/normal.c src/normal.h
 
 # --- sampling and the render loop (issue 6)
 SAMPLING = \
@@ -67,7 +69,7 @@ grammar/libpenumbra_a-scanner.$(OBJEXT): CFLAGS += -Wno-unused-function -Wno-sig
 FRONT_TESTS = tests/unit/test_options
 CORE_TESTS = tests/unit/test_math
 GEOM_TESTS = tests/unit/test_render
-SHADING_TESTS =
+SHADING_TESTS = tests/unit/test_shading tests/unit/test_patterns
 SAMPLING_TESTS = tests/unit/test_sampler
 IMAGE_TESTS = tests/unit/test_image
 check_PROGRAMS = $(FRONT_TESTS) $(CORE_TESTS) $(GEOM_TESTS) $(SHADING_TESTS) \
@@ -77,6 +79,8 @@ tests_unit_test_image_SOURCES = tests/unit/test_image.c tests/unit/check.h
 tests_unit_test_options_SOURCES = tests/unit/test_options.c tests/unit/check.h
 tests_unit_test_sampler_SOURCES = tests/unit/test_sampler.c tests/unit/check.h
 tests_unit_test_render_SOURCES = tests/unit/test_render.c tests/unit/check.h
+tests_unit_test_shading_SOURCES = tests/unit/test_shading.c tests/unit/check.h
+tests_unit_test_patterns_SOURCES = tests/unit/test_patterns.c tests/unit/check.h
 
 SCRIPT_TESTS = tests/cli.sh tests/parse.sh tests/includes.sh tests/render.sh tests/output.sh
 TESTS = $(check_PROGRAMS) $(SCRIPT_TESTS)

@@ -1,94 +1,427 @@
-/* shade.c — Whitted shading with POV-Ray 3.7's finish formulas. */
+/* shade.c — Whitted shading with POV-Ray 3.7's formulas: lights and shadows, the finish,
+ * reflection and refraction, transparency, interior fading, sky sphere and fog. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include "normal.h"
 #include "shade.h"
 #include "texture.h"
 #include "xform.h"
 
-/* ---- shading */
+/* Relative size of the offsets of secondary rays off a surface: far above the rounding error
+ * of a hit point (~1e-15 relative), far below anything visible. */
+#define SHADOW_EPS 1e-9
+/* Most surfaces a shadow ray looks through before the light counts as blocked. */
+#define MAX_SHADOW_HITS 64
+/* Distance standing in for "nothing hit" in fog. */
+#define FOG_FAR 1e7
 
-/* Scale of a point's coordinates (at least 1), for offsets that stay above rounding error. */
+/* What travels with a ray. */
+typedef struct ray_state {
+  int depth;                   /* 1 for camera rays */
+  pn_rgb weight;               /* its share of the pixel, for adc_bailout */
+  const pn_interior *inside;   /* the interior it travels through (NULL: none) */
+  bool reflected;              /* a reflection ray: no_reflection objects are not seen */
+} ray_state;
+
 static double point_scale(pn_vec3 p) {
   return fmax(fmax(fabs(p.x), fabs(p.y)), fmax(fabs(p.z), 1.0));
 }
 
-/* Relative size of the shadow-ray offset: far above the rounding error of a hit point
- * (~1e-15 relative), far below anything visible. */
-#define SHADOW_EPS 1e-9
+static double max3(pn_rgb c) { return fmax(c.r, fmax(c.g, c.b)); }
 
-/* The light reaching point p (normal n facing the viewer) from one light, or false when the
- * light is behind the surface or shadowed. Sets *l to the unit direction to the light. */
-static bool light_visible(const pn_render_scene *rs, const pn_light *light, pn_vec3 p,
-                          pn_vec3 n, pn_vec3 *l, pn_shade_ctx *ctx) {
-  pn_vec3 to = pn_v3_sub(light->pos, p);
-  double dist = pn_v3_len(to);
-  if (!(dist > 0.0)) return false;
-  *l = pn_v3_scale(to, 1.0 / dist);
-  if (!(pn_v3_dot(n, *l) > 0.0)) return false;
-  /* start off the surface along the normal, towards the light's side; stop short of it */
-  pn_vec3 org = pn_v3_madd(p, n, SHADOW_EPS * point_scale(p));
-  pn_vec3 d = pn_v3_sub(light->pos, org);
-  double len = pn_v3_len(d);
-  if (!(len > 0.0)) return true;
-  pn_ray shadow = {org, pn_v3_scale(d, 1.0 / len), 0.0};
-  double tmax = len - SHADOW_EPS * point_scale(light->pos);
-  ctx->stats.shadow_rays++;
-  return !(tmax > 0.0 && pn_trace_occluded(rs, &shadow, 0.0, tmax));
+static pn_rgb rgb1(double v) { return pn_rgb_make(v, v, v); }
+
+/* ---- formulas */
+
+double pn_shade_fresnel(double cos_i, double n1, double n2) {
+  if (cos_i < 0.0) cos_i = -cos_i;
+  double eta = n1 / n2, sin2t = eta * eta * (1.0 - cos_i * cos_i);
+  if (sin2t >= 1.0) return 1.0;
+  double cos_t = sqrt(1.0 - sin2t);
+  double rs = (n1 * cos_i - n2 * cos_t) / (n1 * cos_i + n2 * cos_t);
+  double rp = (n1 * cos_t - n2 * cos_i) / (n1 * cos_t + n2 * cos_i);
+  return 0.5 * (rs * rs + rp * rp);
 }
 
-/* Diffuse, phong and specular of one unshadowed light (POV-Ray 3.7):
- *   diffuse  = pigment * light * diffuse * (N.L)^brilliance
- *   phong    = light * phong * (R.L)^phong_size,  R = reflect(D, N)
- *   specular = light * specular * (N.H)^(1/roughness),  H = normalize(L - D) */
-static pn_rgb light_term(const pn_finish *f, pn_rgb pigment, pn_rgb light, pn_vec3 n,
-                         pn_vec3 l, pn_vec3 d) {
+bool pn_shade_refract(pn_vec3 d, pn_vec3 n, double eta, pn_vec3 *out) {
+  double cos_i = -pn_v3_dot(d, n);
+  double k = 1.0 - eta * eta * (1.0 - cos_i * cos_i);
+  if (k < 0.0) return false;
+  *out = pn_v3_norm(pn_v3_add(pn_v3_scale(d, eta), pn_v3_scale(n, eta * cos_i - sqrt(k))));
+  return true;
+}
+
+pn_rgb pn_shade_reflectivity(const pn_finish *f, double cos_i, double ior) {
+  pn_rgb lo = f->reflection_min, hi = f->reflection_max;
+  double k;
+  if (f->reflection_fresnel) {
+    k = pn_shade_fresnel(cos_i, 1.0, ior > 0.0 ? ior : 1.0);
+  } else {
+    double g = 1.0 - fmax(0.0, fmin(1.0, cos_i));
+    k = f->reflection_falloff == 1.0 ? g : pow(g, f->reflection_falloff);
+  }
+  return pn_rgb_make(lo.r + (hi.r - lo.r) * k, lo.g + (hi.g - lo.g) * k,
+                     lo.b + (hi.b - lo.b) * k);
+}
+
+/* The highlight colour: the light, tinted towards the pigment by metallic. */
+static pn_rgb tint(pn_rgb light, pn_rgb pig, double metallic) {
+  if (metallic == 0.0) return light;
+  pn_rgb t = pn_rgb_make(1.0 + metallic * (pig.r - 1.0), 1.0 + metallic * (pig.g - 1.0),
+                         1.0 + metallic * (pig.b - 1.0));
+  return pn_rgb_mul(light, t);
+}
+
+pn_rgb pn_shade_light_term(const pn_finish *f, pn_rgb pig, pn_rgb light, pn_vec3 n, pn_vec3 l,
+                           pn_vec3 d, double att) {
   pn_rgb c = pn_rgb_make(0, 0, 0);
   double ndl = pn_v3_dot(n, l);
-  if (f->diffuse != 0.0) {
-    double k = f->diffuse * (f->brilliance == 1.0 ? ndl : pow(ndl, f->brilliance));
-    c = pn_rgb_add(c, pn_rgb_scale(pn_rgb_mul(pigment, light), k));
+  if (!(ndl > 0.0)) return c;
+  if (f->diffuse != 0.0 && att > 0.0) {
+    double k = f->diffuse * att * (f->brilliance == 1.0 ? ndl : pow(ndl, f->brilliance));
+    c = pn_rgb_add(c, pn_rgb_scale(pn_rgb_mul(pig, light), k));
   }
+  pn_rgb hl = tint(light, pig, f->metallic);
   if (f->phong > 0.0) {
     double cr = pn_v3_dot(pn_v3_reflect(d, n), l);
-    if (cr > 0.0) c = pn_rgb_add(c, pn_rgb_scale(light, f->phong * pow(cr, f->phong_size)));
+    if (cr > 0.0) c = pn_rgb_add(c, pn_rgb_scale(hl, f->phong * pow(cr, f->phong_size)));
   }
   if (f->specular > 0.0 && f->roughness > 0.0) {
     double cn = pn_v3_dot(n, pn_v3_norm(pn_v3_sub(l, d)));
     if (cn > 0.0)
-      c = pn_rgb_add(c, pn_rgb_scale(light, f->specular * pow(cn, 1.0 / f->roughness)));
+      c = pn_rgb_add(c, pn_rgb_scale(hl, f->specular * pow(cn, 1.0 / f->roughness)));
   }
   return c;
 }
 
-pn_rgb pn_shade_ray(const pn_render_scene *rs, const pn_ray *ray, pn_shade_ctx *ctx) {
-  ctx->stats.camera_rays++;
-  pn_hit hit;
-  if (!pn_trace_nearest(rs, ray, PN_SHADE_TMIN, INFINITY, &hit)) return rs->background;
-  const pn_object *obj = hit.obj;
-  pn_vec3 p = hit.point, n = hit.normal;
-  if (obj->has_xform) {
-    p = pn_xform_point(&obj->xform, p);
-    n = pn_xform_normal(&obj->xform, n);
+/* t*t*(3-2t) of where x lies between lo (0) and hi (1). */
+static double smooth(double lo, double hi, double x) {
+  if (hi == lo) return x >= hi ? 1.0 : 0.0;
+  double t = (x - lo) / (hi - lo);
+  t = t < 0.0 ? 0.0 : t > 1.0 ? 1.0 : t;
+  return t * t * (3.0 - 2.0 * t);
+}
+
+/* Spot cone (angles in degrees) or cylinder (widths) attenuation of a point. */
+static double cone_factor(const pn_light *L, pn_vec3 p) {
+  pn_vec3 axis = pn_v3_norm(pn_v3_sub(L->point_at, L->pos));
+  pn_vec3 v = pn_v3_sub(p, L->pos);
+  if (L->kind == PN_LIGHT_CYLINDER) {
+    double along = pn_v3_dot(v, axis);
+    if (along < 0.0) return 0.0;
+    double perp = pn_v3_len(pn_v3_madd(v, axis, -along));
+    if (perp > L->falloff && perp > L->radius) return 0.0;
+    double k = perp <= L->radius ? 1.0 : 1.0 - smooth(L->radius, L->falloff, perp);
+    if (L->tightness > 0.0 && L->falloff > 0.0)
+      k *= pow(fmax(0.0, 1.0 - perp / fmax(L->falloff, L->radius)), L->tightness / 10.0);
+    return k;
   }
-  n = pn_v3_norm(n);
+  double len = pn_v3_len(v);
+  if (!(len > 0.0)) return 1.0;
+  double c = pn_v3_dot(v, axis) / len;
+  if (c <= 0.0) return 0.0;
+  double cr = cos(L->radius * M_PI / 180.0), cf = cos(L->falloff * M_PI / 180.0);
+  if (c < cf) return 0.0;
+  double k = L->tightness != 0.0 ? pow(c, L->tightness) : 1.0;
+  if (c < cr) k *= smooth(cf, cr, c);
+  return k;
+}
+
+double pn_shade_light_factor(const pn_light *L, pn_vec3 p, pn_vec3 *l, double *dist) {
+  double k = 1.0;
+  if (L->kind == PN_LIGHT_CYLINDER || L->parallel) {
+    pn_vec3 dir = pn_v3_norm(pn_v3_sub(L->pos, L->point_at));
+    *l = dir;
+    double dd = pn_v3_dot(pn_v3_sub(L->pos, p), dir);
+    *dist = dd > 0.0 ? dd : 0.0;
+  } else {
+    pn_vec3 to = pn_v3_sub(L->pos, p);
+    *dist = pn_v3_len(to);
+    if (!(*dist > 0.0)) return 0.0;
+    *l = pn_v3_scale(to, 1.0 / *dist);
+  }
+  if (L->kind != PN_LIGHT_POINT) k *= cone_factor(L, p);
+  if (k > 0.0 && L->fade_distance > 0.0 && L->fade_power > 0.0 && !L->parallel)
+    k *= 2.0 / (1.0 + pow(*dist / L->fade_distance, L->fade_power));
+  return k;
+}
+
+/* ---- fog */
+
+/* The integral of ground fog density from height 0 to h (density 1 up to off, then
+ * 1/(1+(h-off)/alt)^2). */
+static double fog_column(double h, double off, double alt) {
+  if (h <= off) return h;
+  if (isinf(h)) return off + alt;
+  return off + alt - alt / (1.0 + (h - off) / alt);
+}
+
+double pn_shade_fog_factor(const pn_fog *fog, pn_vec3 org, pn_vec3 dir, double dist) {
+  if (!(fog->distance > 0.0)) return 1.0;
+  if (fog->type != 2) return exp(-dist / fog->distance);
+  double alt = fog->alt > 0.0 ? fog->alt : 1e-9;
+  pn_vec3 up = pn_v3_norm(fog->up);
+  if (pn_v3_len(up) == 0.0) up = pn_v3(0, 1, 0);
+  double h0 = pn_v3_dot(org, up), dh = pn_v3_dot(dir, up);
+  double depth;
+  if (fabs(dh) < 1e-12) {
+    double dens = h0 <= fog->offset ? 1.0 : 1.0 / pow(1.0 + (h0 - fog->offset) / alt, 2.0);
+    depth = dist * dens;
+  } else if (isinf(dist)) {
+    if (dh < 0.0) return 0.0;
+    depth = (fog_column(INFINITY, fog->offset, alt) - fog_column(h0, fog->offset, alt)) / dh;
+  } else {
+    double h1 = h0 + dh * dist;
+    depth = (fog_column(h1, fog->offset, alt) - fog_column(h0, fog->offset, alt)) / dh;
+  }
+  if (isinf(depth) || isnan(depth)) return depth > 0 ? 0.0 : 1.0;
+  return exp(-depth / fog->distance);
+}
+
+static pn_rgb apply_fogs(const pn_scene *s, pn_rgb col, const pn_ray *ray, double dist) {
   pn_vec3 d = pn_v3_norm(ray->dir);
-  if (pn_v3_dot(n, d) > 0.0) n = pn_v3_neg(n);   /* face the incoming ray */
-
-  const pn_texture *tex = obj->texture;
-  const pn_finish *f = tex->finish;
-  pn_color5 pc = pn_pigment_eval(tex ? tex->pigment : NULL, p);
-  pn_rgb pig = pn_color5_rgb(&pc);
-
-  /* ambient (scaled by ambient_light) and emission (not), both tinted by the pigment */
-  const pn_globals *g = &rs->scene->globals;
-  pn_rgb amb = pn_rgb_add(pn_rgb_mul(f->ambient, g->ambient_light), f->emission);
-  pn_rgb col = pn_rgb_mul(pig, amb);
-  for (size_t i = 0; i < rs->scene->n_lights; i++) {
-    const pn_light *light = rs->scene->lights[i];
-    pn_vec3 l;
-    if (!light_visible(rs, light, p, n, &l, ctx)) continue;
-    col = pn_rgb_add(col, light_term(f, pig, light->color, n, l, d));
+  for (int i = 0; i < s->n_fogs; i++) {
+    const pn_fog *fog = s->fogs[i];
+    double k = pn_shade_fog_factor(fog, ray->org, d, isinf(dist) && fog->type != 2 ? FOG_FAR : dist);
+    if (k >= 1.0) continue;
+    const double *fc = fog->color.c;
+    pn_rgb frgb = pn_rgb_make(fc[0], fc[1], fc[2]);
+    double ft = fc[3], tt = fc[4], opaque = fmax(0.0, 1.0 - ft - tt);
+    pn_rgb seen = pn_rgb_add(pn_rgb_scale(frgb, opaque),
+                             pn_rgb_mul(col, pn_rgb_add(pn_rgb_scale(frgb, ft), rgb1(tt))));
+    col = pn_rgb_add(pn_rgb_scale(col, k), pn_rgb_scale(seen, 1.0 - k));
   }
   return col;
+}
+
+/* ---- what a ray that hits nothing sees */
+
+static pn_rgb sky(const pn_render_scene *rs, pn_vec3 dir) {
+  const pn_sky_sphere *sk = rs->scene->sky_sphere;
+  if (!sk || sk->n_pigments <= 0) return rs->background;
+  pn_vec3 d = pn_v3_norm(pn_xform_inv_vector(&sk->xform, dir));
+  pn_rgb col = pn_rgb_make(0, 0, 0), pass = rgb1(1.0);
+  for (int i = 0; i < sk->n_pigments && max3(pass) > 0.0; i++) {
+    pn_color5 c = pn_pigment_eval(sk->pigments[i], d);
+    pn_rgb rgb = pn_color5_rgb(&c);
+    double opaque = fmax(0.0, 1.0 - c.c[3] - c.c[4]);
+    col = pn_rgb_add(col, pn_rgb_mul(pass, pn_rgb_scale(rgb, opaque)));
+    pass = pn_rgb_mul(pass, pn_rgb_add(pn_rgb_scale(rgb, c.c[3]), rgb1(c.c[4])));
+  }
+  col = pn_rgb_mul(col, sk->emission);
+  return pn_rgb_add(col, pn_rgb_mul(pass, rs->background));
+}
+
+/* ---- shadows */
+
+/* What reaches p from a light dist away along unit l: 1 when nothing is in the way, the
+ * product of the filter colours of transparent surfaces crossed, 0 when blocked. */
+static pn_rgb light_through(const pn_render_scene *rs, pn_vec3 p, pn_vec3 side, pn_vec3 l,
+                            double dist, pn_shade_ctx *ctx) {
+  pn_vec3 org = pn_v3_madd(p, side, SHADOW_EPS * point_scale(p));
+  pn_ray ray = {org, l, 0.0};
+  double tmax = dist - SHADOW_EPS * fmax(point_scale(p), dist);
+  ctx->stats.shadow_rays++;
+  if (!(tmax > 0.0) || !pn_trace_occluded(rs, &ray, 0.0, tmax)) return rgb1(1.0);
+  pn_rgb f = rgb1(1.0);
+  double tmin = 0.0;
+  pn_hit hit;
+  for (int i = 0; i < MAX_SHADOW_HITS; i++) {
+    if (!pn_trace_nearest(rs, &ray, tmin, tmax, &hit)) return f;
+    tmin = hit.t + SHADOW_EPS * fmax(1.0, hit.t);
+    const pn_object *o = hit.obj;
+    if (o->flags & PN_OBJ_NO_SHADOW) continue;
+    pn_vec3 wp = pn_ray_at(&ray, hit.t);
+    f = pn_rgb_mul(f, pn_texture_shadow_filter(o->texture, wp));
+    if (max3(f) <= 0.0) return pn_rgb_make(0, 0, 0);
+  }
+  return pn_rgb_make(0, 0, 0);
+}
+
+/* ---- shading a hit */
+
+/* The hit in world space, as the shader needs it. */
+typedef struct surface {
+  pn_vec3 p;            /* world point */
+  pn_vec3 n;            /* unit geometric normal, facing the incoming ray */
+  pn_vec3 d;            /* unit ray direction */
+  bool entering;        /* the ray meets the outside of the surface */
+  const pn_object *obj;
+} surface;
+
+static pn_rgb trace(const pn_render_scene *rs, const pn_ray *ray, ray_state st,
+                    pn_shade_ctx *ctx);
+
+/* Ambient, emission and every light's diffuse and highlights for one part. */
+static pn_rgb local_light(const pn_render_scene *rs, const surface *s, const pn_finish *f,
+                          pn_rgb pig, pn_vec3 n, double att, pn_shade_ctx *ctx) {
+  const pn_scene *sc = rs->scene;
+  pn_rgb amb = pn_rgb_add(pn_rgb_mul(f->ambient, sc->globals.ambient_light), f->emission);
+  pn_rgb col = pn_rgb_scale(pn_rgb_mul(pig, amb), att);
+  for (size_t i = 0; i < sc->n_lights; i++) {
+    const pn_light *L = sc->lights[i];
+    pn_vec3 l;
+    double dist;
+    double k = pn_shade_light_factor(L, s->p, &l, &dist);
+    if (!(k > 0.0)) continue;
+    double ndl = pn_v3_dot(n, l), gdl = pn_v3_dot(s->n, l);
+    bool back = !(ndl > 0.0) || !(gdl > 0.0);
+    if (back && !(f->diffuse_back > 0.0 && ndl < 0.0 && gdl < 0.0)) continue;
+    pn_rgb lc = pn_rgb_scale(L->color, k);
+    if (!L->shadowless) {
+      lc = pn_rgb_mul(lc, light_through(rs, s->p, back ? pn_v3_neg(s->n) : s->n, l, dist, ctx));
+      if (max3(lc) <= 0.0) continue;
+    }
+    if (back) {   /* finish { diffuse A, B }: the light on the far side */
+      double c = -ndl, kd = f->diffuse_back * att * (f->brilliance == 1.0 ? c : pow(c, f->brilliance));
+      col = pn_rgb_add(col, pn_rgb_scale(pn_rgb_mul(pig, lc), kd));
+      continue;
+    }
+    col = pn_rgb_add(col, pn_shade_light_term(f, pig, lc, n, l, s->d, att));
+  }
+  return col;
+}
+
+/* A secondary ray from s along dir (side: the normal to start off). */
+static pn_rgb spawn(const pn_render_scene *rs, const surface *s, pn_vec3 side, pn_vec3 dir,
+                    ray_state st, pn_shade_ctx *ctx) {
+  pn_ray r = {pn_v3_madd(s->p, side, SHADOW_EPS * point_scale(s->p)), dir, 0.0};
+  return trace(rs, &r, st, ctx);
+}
+
+/* The interior ior of an object (1 without an interior). */
+static double ior_of(const pn_interior *in) { return in && in->ior > 0.0 ? in->ior : 1.0; }
+
+static pn_rgb reflect_ray(const pn_render_scene *rs, const surface *s, pn_vec3 n, pn_rgb w,
+                          ray_state st, pn_shade_ctx *ctx) {
+  ray_state r = st;
+  r.depth++;
+  r.weight = pn_rgb_mul(st.weight, w);
+  r.reflected = true;
+  if (max3(r.weight) < rs->scene->globals.adc_bailout) return pn_rgb_make(0, 0, 0);
+  pn_vec3 dir = pn_v3_norm(pn_v3_reflect(s->d, n));
+  /* a perturbed normal may send the ray into the surface: keep it on the viewer's side */
+  if (pn_v3_dot(dir, s->n) < 0.0) dir = pn_v3_norm(pn_v3_madd(dir, s->n, -2.0 * pn_v3_dot(dir, s->n)));
+  ctx->stats.reflected_rays++;
+  return spawn(rs, s, s->n, dir, r, ctx);
+}
+
+/* What is seen through the surface (weight trans): straight on, or refracted by the ior
+ * change; total internal reflection sends it back as a reflection. */
+static pn_rgb transmit_ray(const pn_render_scene *rs, const surface *s, pn_vec3 n, pn_rgb trans,
+                           ray_state st, pn_shade_ctx *ctx) {
+  ray_state r = st;
+  r.depth++;
+  r.weight = pn_rgb_mul(st.weight, trans);
+  r.reflected = false;
+  if (max3(r.weight) < rs->scene->globals.adc_bailout) return pn_rgb_make(0, 0, 0);
+  const pn_interior *in = s->obj->interior;
+  double n1 = s->entering ? 1.0 : ior_of(in), n2 = s->entering ? ior_of(in) : 1.0;
+  r.inside = s->entering ? in : NULL;
+  pn_vec3 dir = s->d;
+  if (n1 != n2 && !pn_shade_refract(s->d, n, n1 / n2, &dir)) {
+    r.inside = st.inside;   /* total internal reflection: the ray stays where it was */
+    ctx->stats.reflected_rays++;
+    pn_vec3 rd = pn_v3_norm(pn_v3_reflect(s->d, n));
+    return pn_rgb_mul(trans, spawn(rs, s, s->n, rd, r, ctx));
+  }
+  ctx->stats.refracted_rays++;
+  return pn_rgb_mul(trans, spawn(rs, s, pn_v3_neg(s->n), dir, r, ctx));
+}
+
+/* One part of the surface's texture, lit, reflected and transmitted. */
+static pn_rgb shade_part(const pn_render_scene *rs, const surface *s, const pn_tex_part *pt,
+                         ray_state st, pn_shade_ctx *ctx) {
+  const pn_finish *f = pt->finish;
+  const double *c = pt->color.c;
+  pn_rgb pig = pn_rgb_make(c[0], c[1], c[2]);
+  pn_vec3 n = pt->normal ? pn_normal_perturb(pt->normal, s->p, s->n) : s->n;
+  double att = fmax(0.0, fmin(1.0, 1.0 - c[3] - c[4]));
+  pn_rgb trans = pn_rgb_make(c[3] * c[0] + c[4], c[3] * c[1] + c[4], c[3] * c[2] + c[4]);
+  bool can_recurse = st.depth < rs->scene->globals.max_trace_level;
+  pn_rgb refl = pn_rgb_make(0, 0, 0);
+  bool reflective = max3(f->reflection_max) > 0.0 || max3(f->reflection_min) > 0.0;
+  if (reflective) {
+    double cos_i = -pn_v3_dot(s->d, n);
+    refl = pn_shade_reflectivity(f, cos_i, ior_of(s->obj->interior));
+    if (f->reflection_metallic > 0.0) refl = tint(refl, pig, f->reflection_metallic);
+  }
+  if (f->conserve_energy && reflective) {
+    double keep = fmax(0.0, 1.0 - max3(refl));
+    att *= keep;
+    trans = pn_rgb_scale(trans, keep);
+  }
+  pn_rgb col = local_light(rs, s, f, pig, n, att, ctx);
+  if (reflective && can_recurse) {
+    pn_rgb rc = reflect_ray(rs, s, n, pn_rgb_mul(pt->weight, refl), st, ctx);
+    if (f->reflection_exponent != 1.0 && f->reflection_exponent > 0.0)
+      rc = pn_rgb_make(pow(fmax(rc.r, 0.0), f->reflection_exponent),
+                       pow(fmax(rc.g, 0.0), f->reflection_exponent),
+                       pow(fmax(rc.b, 0.0), f->reflection_exponent));
+    col = pn_rgb_add(col, pn_rgb_mul(refl, rc));
+  }
+  if (pt->bottom && max3(trans) > 0.0 && can_recurse)
+    col = pn_rgb_add(col, transmit_ray(rs, s, n, pn_rgb_mul(pt->weight, trans), st, ctx));
+  return col;
+}
+
+static pn_rgb shade_hit(const pn_render_scene *rs, const pn_ray *ray, const pn_hit *hit,
+                        ray_state st, pn_shade_ctx *ctx) {
+  surface s;
+  s.obj = hit->obj;
+  s.p = hit->point;
+  pn_vec3 n = hit->normal;
+  if (s.obj->has_xform) {
+    s.p = pn_xform_point(&s.obj->xform, s.p);
+    n = pn_xform_normal(&s.obj->xform, n);
+  }
+  n = pn_v3_norm(n);
+  s.d = pn_v3_norm(ray->dir);
+  s.entering = pn_v3_dot(n, s.d) < 0.0;
+  s.n = s.entering ? n : pn_v3_neg(n);   /* face the incoming ray */
+  pn_tex_part parts[PN_TEXTURE_MAX_PARTS];
+  int np = pn_texture_parts(s.obj->texture, s.p, parts, PN_TEXTURE_MAX_PARTS);
+  pn_rgb col = pn_rgb_make(0, 0, 0);
+  for (int i = 0; i < np; i++)
+    col = pn_rgb_add(col, pn_rgb_mul(parts[i].weight, shade_part(rs, &s, &parts[i], st, ctx)));
+  return col;
+}
+
+/* Fading through an interior over a path of length dist (POV-Ray 3.7: the light left is
+ * fade_color + (1 - fade_color) / (1 + (dist / fade_distance)^fade_power)). */
+static pn_rgb fade(const pn_interior *in, pn_rgb col, double dist) {
+  if (!in || !(in->fade_distance > 0.0) || !(in->fade_power > 0.0)) return col;
+  double a = in->fade_power >= 1000.0 ? exp(-dist / in->fade_distance)
+                                      : 1.0 / (1.0 + pow(dist / in->fade_distance, in->fade_power));
+  pn_rgb fc = in->fade_color;
+  return pn_rgb_mul(col, pn_rgb_make(fc.r + (1.0 - fc.r) * a, fc.g + (1.0 - fc.g) * a,
+                                     fc.b + (1.0 - fc.b) * a));
+}
+
+static pn_rgb trace(const pn_render_scene *rs, const pn_ray *ray, ray_state st,
+                    pn_shade_ctx *ctx) {
+  if (st.depth > rs->scene->globals.max_trace_level) return pn_rgb_make(0, 0, 0);
+  pn_hit hit;
+  double tmin = PN_SHADE_TMIN;
+  bool found;
+  for (int i = 0;; i++) {   /* reflection rays look past no_reflection objects */
+    found = pn_trace_nearest(rs, ray, tmin, INFINITY, &hit);
+    if (!found || !st.reflected || !(hit.obj->flags & PN_OBJ_NO_REFLECTION) || i > 16) break;
+    tmin = hit.t + SHADOW_EPS * fmax(1.0, hit.t);
+  }
+  double len = pn_v3_len(ray->dir);
+  if (!found) {
+    pn_rgb c = sky(rs, ray->dir);
+    return st.inside ? c : apply_fogs(rs->scene, c, ray, INFINITY);
+  }
+  pn_rgb c = shade_hit(rs, ray, &hit, st, ctx);
+  if (st.inside) return fade(st.inside, c, hit.t * len);
+  return apply_fogs(rs->scene, c, ray, hit.t * len);
+}
+
+pn_rgb pn_shade_ray(const pn_render_scene *rs, const pn_ray *ray, pn_shade_ctx *ctx) {
+  ctx->stats.camera_rays++;
+  ray_state st = {1, rgb1(1.0), NULL, false};
+  return trace(rs, ray, st, ctx);
 }

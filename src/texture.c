@@ -1,26 +1,235 @@
-/* texture.c — pigment evaluation: solid colours and POV-Ray's 3-D checker. */
+/* texture.c — pigments (solid, block patterns, colour maps, pigment maps, image maps) and
+ * textures (layers, texture_map) resolved into parts for the shader. */
 #include <math.h>
 #include <string.h>
+#include "image.h"
+#include "pattern.h"
 #include "texture.h"
 #include "xform.h"
 
-/* 0 or 1: the parity of the checker cell holding the pattern-space point p. */
-static int checker_cell(pn_vec3 p) {
-  double s = floor(p.x + PN_CHECKER_OFFSET) + floor(p.y + PN_CHECKER_OFFSET) +
-             floor(p.z + PN_CHECKER_OFFSET);
-  return fmod(fabs(s), 2.0) >= 1.0;   /* NaN (a point at infinity) falls to cell 0 */
+/* How deep pigment maps and texture maps may nest before the rest is cut off. */
+#define MAX_DEPTH 16
+
+static pn_color5 black5(void) {
+  pn_color5 c;
+  memset(&c, 0, sizeof c);
+  return c;
+}
+
+static pn_color5 mix5(pn_color5 a, pn_color5 b, double t) {
+  pn_color5 c;
+  for (int i = 0; i < 5; i++) c.c[i] = a.c[i] + (b.c[i] - a.c[i]) * t;
+  return c;
+}
+
+void pn_map_find(const pn_map *map, double value, int *lo, int *hi, double *t) {
+  *lo = *hi = 0;
+  *t = 0.0;
+  if (!map || map->n <= 0) return;
+  const pn_map_entry *e = map->entries;
+  int n = map->n;
+  if (!(value > e[0].value)) return;   /* NaN falls here too */
+  if (value >= e[n - 1].value) {
+    *lo = *hi = n - 1;
+    return;
+  }
+  int i = 0;
+  while (i + 1 < n && e[i + 1].value <= value) i++;
+  *lo = i;
+  *hi = i + 1;
+  double span = e[i + 1].value - e[i].value;
+  *t = span > 0.0 ? (value - e[i].value) / span : 1.0;
+}
+
+pn_color5 pn_map_color(const pn_map *map, double value) {
+  if (!map || map->n <= 0) {   /* POV-Ray's default: black to white */
+    pn_color5 c = black5();
+    double v = value < 0.0 ? 0.0 : value > 1.0 ? 1.0 : value;
+    c.c[0] = c.c[1] = c.c[2] = v;
+    return c;
+  }
+  int lo, hi;
+  double t;
+  pn_map_find(map, value, &lo, &hi, &t);
+  return lo == hi ? map->entries[lo].color
+                  : mix5(map->entries[lo].color, map->entries[hi].color, t);
+}
+
+/* ---- image maps */
+
+static pn_color5 pixel(const pn_image *img, long x, long y) {
+  long w = img->width, h = img->height;
+  x %= w;
+  y %= h;
+  if (x < 0) x += w;
+  if (y < 0) y += h;
+  const float *p = &img->rgba[((size_t)y * (size_t)w + (size_t)x) * 4];
+  pn_color5 c = black5();
+  c.c[0] = p[0];
+  c.c[1] = p[1];
+  c.c[2] = p[2];
+  c.c[4] = 1.0 - p[3];   /* alpha: what is not covered lets the light through */
+  return c;
+}
+
+/* u, v in 0..1 for the image's map type (planar: x and y of the unit square). false: the
+ * point is off a non-tiling (once) image. */
+static bool image_uv(const pn_image_map *im, pn_vec3 p, double *u, double *v) {
+  switch (im->map_type) {
+  case 1: {   /* spherical: longitude about y, latitude from -y to +y */
+    double len = pn_v3_len(p);
+    if (!(len > 0.0)) return false;
+    *u = atan2(p.x, p.z) / (2.0 * M_PI) + 0.5;
+    *v = 0.5 + asin(fmax(-1.0, fmin(1.0, p.y / len))) / M_PI;
+    return true;
+  }
+  case 2:   /* cylindrical: about y, v = y */
+    *u = atan2(p.x, p.z) / (2.0 * M_PI) + 0.5;
+    *v = p.y;
+    break;
+  default:
+    *u = p.x;
+    *v = p.y;
+    break;
+  }
+  if (im->once && (*u < 0.0 || *u >= 1.0 || *v < 0.0 || *v >= 1.0)) return false;
+  *u -= floor(*u);
+  *v -= floor(*v);
+  return true;
+}
+
+static pn_color5 image_eval(const pn_image_map *im, pn_vec3 p) {
+  pn_color5 c = black5();
+  if (!im || !im->image || im->image->width <= 0 || im->image->height <= 0) return c;
+  double u, v;
+  if (!image_uv(im, p, &u, &v)) {
+    c.c[4] = 1.0;   /* off a once image: clear */
+    return c;
+  }
+  const pn_image *img = im->image;
+  double x = u * img->width, y = (1.0 - v) * img->height;
+  if (im->interpolate == 2) {   /* bilinear about pixel centres */
+    double fx = x - 0.5, fy = y - 0.5;
+    long ix = (long)floor(fx), iy = (long)floor(fy);
+    double tx = fx - ix, ty = fy - iy;
+    pn_color5 a = mix5(pixel(img, ix, iy), pixel(img, ix + 1, iy), tx);
+    pn_color5 b = mix5(pixel(img, ix, iy + 1), pixel(img, ix + 1, iy + 1), tx);
+    c = mix5(a, b, ty);
+  } else {
+    c = pixel(img, (long)floor(x), (long)floor(y));
+  }
+  c.c[3] += im->filter_all;
+  c.c[4] += im->transmit_all;
+  return c;
+}
+
+/* ---- pigments */
+
+static pn_color5 pigment_at(const pn_pigment *pig, pn_vec3 wp, int depth) {
+  for (;;) {
+    if (!pig || depth > MAX_DEPTH) return black5();
+    if (pig->pattern == PN_PATTERN_SOLID) return pig->color;
+    pn_vec3 p = pig->has_xform ? pn_xform_inv_point(&pig->xform, wp) : wp;
+    if (pig->pattern == PN_PATTERN_IMAGE_MAP) {
+      return image_eval(pig->image, pn_pattern_warp(pig->pattern, &pig->mods, p));
+    }
+    double v = pn_pattern_eval(pig->pattern, &pig->mods, p);
+    if (pn_pattern_is_block(pig->pattern)) {
+      int i = (int)v;
+      if (i < 0 || i > 2) i = 0;
+      pig = pig->sub[i];   /* iterate down block trees instead of recursing */
+      depth++;
+      continue;
+    }
+    if (pig->pigment_map && pig->pigment_map->n > 0) {
+      int lo, hi;
+      double t;
+      pn_map_find(pig->pigment_map, v, &lo, &hi, &t);
+      pn_color5 a = pigment_at(pig->pigment_map->entries[lo].pigment, wp, depth + 1);
+      if (lo == hi || t == 0.0) return a;
+      return mix5(a, pigment_at(pig->pigment_map->entries[hi].pigment, wp, depth + 1), t);
+    }
+    return pn_map_color(pig->color_map, v);
+  }
 }
 
 pn_color5 pn_pigment_eval(const pn_pigment *pig, pn_vec3 world_point) {
-  /* iterate down the checker tree instead of recursing */
-  while (pig && pig->pattern == PN_PATTERN_CHECKER) {
-    pn_vec3 p = pig->has_xform ? pn_xform_inv_point(&pig->xform, world_point) : world_point;
-    pig = pig->sub[checker_cell(p)];
+  return pigment_at(pig, world_point, 0);
+}
+
+/* ---- textures */
+
+/* POV-Ray's default finish, for textures that have none. */
+static const pn_finish default_finish = {
+  .ambient = {0.1, 0.1, 0.1}, .diffuse = 0.6, .brilliance = 1.0, .phong_size = 40.0,
+  .roughness = 0.05, .reflection_falloff = 1.0, .reflection_exponent = 1.0,
+};
+
+typedef struct parts_out {
+  pn_tex_part *parts;
+  int n, max;
+} parts_out;
+
+static void resolve(const pn_texture *tex, pn_vec3 wp, pn_rgb w, int depth, parts_out *out);
+
+/* A texture_map: the two textures about the pattern's value. */
+static void resolve_map(const pn_pigment *m, pn_vec3 wp, pn_rgb w, int depth, parts_out *out) {
+  pn_map *map = m->color_map ? m->color_map : m->pigment_map;
+  if (!map || map->n <= 0) return;
+  pn_vec3 p = m->has_xform ? pn_xform_inv_point(&m->xform, wp) : wp;
+  double v = pn_pattern_eval(m->pattern, &m->mods, p);
+  int lo, hi;
+  double t;
+  if (pn_pattern_is_block(m->pattern)) {
+    lo = hi = (int)v < map->n ? (int)v : map->n - 1;
+    t = 0.0;
+  } else {
+    pn_map_find(map, v, &lo, &hi, &t);
   }
-  if (!pig) {
-    pn_color5 black;
-    memset(&black, 0, sizeof black);
-    return black;
+  if (lo == hi || t == 0.0) {
+    resolve(map->entries[lo].texture, wp, w, depth + 1, out);
+    return;
   }
-  return pig->color;   /* SOLID: the colour, whatever the transform */
+  resolve(map->entries[lo].texture, wp, pn_rgb_scale(w, 1.0 - t), depth + 1, out);
+  resolve(map->entries[hi].texture, wp, pn_rgb_scale(w, t), depth + 1, out);
+}
+
+static void resolve(const pn_texture *tex, pn_vec3 wp, pn_rgb w, int depth, parts_out *out) {
+  for (; tex; tex = tex->layer) {
+    if (depth > MAX_DEPTH || out->n >= out->max) return;
+    if (tex->map) {
+      resolve_map(tex->map, wp, w, depth, out);
+      return;   /* a texture_map ends a layer stack */
+    }
+    pn_tex_part *pt = &out->parts[out->n++];
+    pt->weight = w;
+    pt->color = pn_pigment_eval(tex->pigment, wp);
+    pt->finish = tex->finish ? tex->finish : &default_finish;
+    pt->normal = tex->normal;
+    pt->bottom = tex->layer == NULL;
+    if (!tex->layer) return;
+    /* the layer below shows through this one's filter and transmit */
+    const double *c = pt->color.c;
+    w = pn_rgb_mul(w, pn_rgb_make(c[3] * c[0] + c[4], c[3] * c[1] + c[4], c[3] * c[2] + c[4]));
+    if (w.r <= 0.0 && w.g <= 0.0 && w.b <= 0.0) return;
+  }
+}
+
+int pn_texture_parts(const pn_texture *tex, pn_vec3 world_point, pn_tex_part *parts, int max) {
+  parts_out out = {parts, 0, max};
+  resolve(tex, world_point, pn_rgb_make(1, 1, 1), 0, &out);
+  return out.n;
+}
+
+pn_rgb pn_texture_shadow_filter(const pn_texture *tex, pn_vec3 world_point) {
+  pn_tex_part parts[PN_TEXTURE_MAX_PARTS];
+  int n = pn_texture_parts(tex, world_point, parts, PN_TEXTURE_MAX_PARTS);
+  pn_rgb f = pn_rgb_make(0, 0, 0);
+  for (int i = 0; i < n; i++) {
+    if (!parts[i].bottom) continue;
+    const double *c = parts[i].color.c;
+    pn_rgb t = pn_rgb_make(c[3] * c[0] + c[4], c[3] * c[1] + c[4], c[3] * c[2] + c[4]);
+    f = pn_rgb_add(f, pn_rgb_mul(parts[i].weight, t));
+  }
+  return f;
 }

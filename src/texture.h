@@ -1,7 +1,10 @@
-/* texture.h — pigment evaluation: the colour of a pigment at a point. */
+/* texture.h — pigment and texture evaluation: the colour of a pigment at a point (solid
+ * colours, block patterns, colour and pigment maps, image maps), and a texture (layers,
+ * texture_map) resolved into the weighted parts the shader lights one by one. */
 #ifndef PN_TEXTURE_H
 #define PN_TEXTURE_H
 
+#include <stdbool.h>
 #include "color.h"
 #include "scene.h"
 #include "vec.h"
@@ -14,10 +17,47 @@
 
 /* The colour (r, g, b, filter, transmit) of pig at a world-space point.
  * A pigment with has_xform maps the world point to its pattern space with the inverse of its
- * xform. A CHECKER's sub-pigments are evaluated at the same world point with their own xform:
- * as in POV-Ray, transforming a pigment also transforms its sub-pigments (the evaluator's
- * pn_pigment_transform does this), so each sub-pigment's xform already holds the parent's.
- * sub[0] fills the cells where floor(x)+floor(y)+floor(z) is even, sub[1] the odd ones.
- * A missing pigment (NULL) is black. Pure function: no allocation, safe from any thread. */
+ * xform. Sub-pigments (block patterns, pigment_map entries) are evaluated at the same world
+ * point with their own xform: as in POV-Ray, transforming a pigment also transforms its
+ * sub-pigments (the evaluator's pn_pigment_transform does this), so each sub-pigment's xform
+ * already holds the parent's. Checker: sub[0] fills the cells where
+ * floor(x)+floor(y)+floor(z) is even, sub[1] the odd ones. A continuous pattern without a
+ * map uses POV-Ray's default map, black at 0 to white at 1. A missing pigment (NULL) is
+ * black. Pure function: no allocation, safe from any thread. */
 pn_color5 pn_pigment_eval(const pn_pigment *pig, pn_vec3 world_point);
+
+/* A colour_map lookup: the colours of the entries on either side of value, interpolated
+ * linearly in all five components (below the first entry: the first; above the last: the
+ * last). */
+pn_color5 pn_map_color(const pn_map *map, double value);
+
+/* Where value falls in a map: the two entries *lo and *hi (equal at the ends) and the weight
+ * of *hi (0..1). */
+void pn_map_find(const pn_map *map, double value, int *lo, int *hi, double *t);
+
+/* The most parts one texture resolves into (layers times texture_map branches); deeper
+ * nesting is cut off, keeping the parts found first. */
+#define PN_TEXTURE_MAX_PARTS 16
+
+/* One part of a resolved texture: a pigment colour, a finish and a normal, with the share of
+ * the surface it covers. The shader lights each part and adds weight * its colour. */
+typedef struct pn_tex_part {
+  pn_rgb weight;             /* share (per channel: layers above filter what they pass) */
+  pn_color5 color;           /* the pigment's colour at the point */
+  const pn_finish *finish;   /* never NULL (the default finish when the texture has none) */
+  const pn_normal *normal;   /* NULL: the surface normal as it is */
+  bool bottom;               /* lowest layer: its filter/transmit look through the object;
+                                false: they show the layer below (the next parts) */
+} pn_tex_part;
+
+/* Resolve tex at a world point into parts (at most max). Returns how many. A layered
+ * texture gives one part per layer, the upper layers' transparency weighting the lower ones;
+ * a texture_map gives the parts of the two textures around the pattern's value, weighted by
+ * the map's interpolation (a block pattern picks one entry by its index). */
+int pn_texture_parts(const pn_texture *tex, pn_vec3 world_point, pn_tex_part *parts, int max);
+
+/* The combined filter/transmit colour of tex at a point, for shadow rays: what a surface
+ * passes of the light behind it (filter * pigment + transmit per channel, 0 = opaque),
+ * averaged over the parts as the surface colour would be. */
+pn_rgb pn_texture_shadow_filter(const pn_texture *tex, pn_vec3 world_point);
 #endif

@@ -1,0 +1,99 @@
+/* normal.c — surface normal perturbation: the noise-gradient forms of bumps, dents and
+ * wrinkles, the circular waves of ripples and waves, the slope of any other pattern by
+ * finite differences, block patterns choosing sub-normals and normal maps blending them. */
+#include <math.h>
+#include "noise.h"
+#include "normal.h"
+#include "pattern.h"
+#include "texture.h"
+#include "xform.h"
+
+#define MAX_DEPTH 16
+#define N_SOURCES PN_PATTERN_N_SOURCES
+
+/* The perturbation of the circular waves: the sum of each source's radial direction times the
+ * slope of its wave. cosine: ripples (sine slope of a sawtooth-like ring), waves. */
+static pn_vec3 wave_slope(pn_vec3 p, const pn_pattern_mods *m, bool waves) {
+  pn_vec3 s = pn_v3(0, 0, 0);
+  for (int i = 0; i < N_SOURCES; i++) {
+    pn_vec3 d = pn_v3_sub(p, pn_pattern_source(i));
+    double len = pn_v3_len(d);
+    if (!(len > 0.0)) continue;
+    double ph = 2.0 * M_PI * (len * m->frequency + m->phase);
+    double k = waves ? -sin(ph) / (i + 1.0) : cos(ph);
+    s = pn_v3_madd(s, d, k / len);
+  }
+  return pn_v3_scale(s, 1.0 / N_SOURCES);
+}
+
+static pn_vec3 wrinkles_slope(pn_vec3 p) {
+  pn_vec3 s = pn_v3(0, 0, 0);
+  double f = 1.0;
+  for (int i = 0; i < 10; i++) {
+    s = pn_v3_madd(s, pn_noise_dnoise(pn_v3_scale(p, f)), 1.0 / f);
+    f *= 2.0;
+  }
+  return s;
+}
+
+/* The gradient of a pattern's value at p by central differences. */
+static pn_vec3 pattern_slope(const pn_normal *nm, pn_vec3 p) {
+  const double h = PN_NORMAL_DELTA;
+  double g[3];
+  for (int a = 0; a < 3; a++) {
+    pn_vec3 e = pn_v3(a == 0 ? h : 0, a == 1 ? h : 0, a == 2 ? h : 0);
+    double v1 = pn_pattern_eval(nm->pattern, &nm->mods, pn_v3_add(p, e));
+    double v0 = pn_pattern_eval(nm->pattern, &nm->mods, pn_v3_sub(p, e));
+    g[a] = (v1 - v0) / (2.0 * h);
+  }
+  return pn_v3(g[0], g[1], g[2]);
+}
+
+/* The perturbation vector (pattern space) of a leaf normal. */
+static pn_vec3 slope(const pn_normal *nm, pn_vec3 p) {
+  pn_vec3 q = pn_pattern_warp(nm->pattern, &nm->mods, p);
+  switch (nm->pattern) {
+  case PN_PATTERN_BUMPS: return pn_noise_dnoise(q);
+  case PN_PATTERN_DENTS: {
+    double n = pn_noise_noise(q);
+    return pn_v3_scale(pn_noise_dnoise(q), n * n * n * 4.0);
+  }
+  case PN_PATTERN_RIPPLES: return wave_slope(q, &nm->mods, false);
+  case PN_PATTERN_WAVES: return wave_slope(q, &nm->mods, true);
+  case PN_PATTERN_WRINKLES: return wrinkles_slope(q);
+  default: return pn_v3_neg(pattern_slope(nm, p));
+  }
+}
+
+static pn_vec3 perturb(const pn_normal *nm, pn_vec3 wp, pn_vec3 n, int depth) {
+  while (nm && depth <= MAX_DEPTH) {
+    pn_vec3 p = nm->has_xform ? pn_xform_inv_point(&nm->xform, wp) : wp;
+    if (pn_pattern_is_block(nm->pattern) && (nm->sub[0] || nm->sub[1] || nm->sub[2])) {
+      int i = (int)pn_pattern_eval(nm->pattern, &nm->mods, p);
+      nm = nm->sub[i < 0 || i > 2 ? 0 : i];
+      depth++;
+      continue;
+    }
+    if (nm->normal_map && nm->normal_map->n > 0) {
+      int lo, hi;
+      double t;
+      pn_map_find(nm->normal_map, pn_pattern_eval(nm->pattern, &nm->mods, p), &lo, &hi, &t);
+      pn_vec3 a = perturb(nm->normal_map->entries[lo].normal, wp, n, depth + 1);
+      if (lo == hi || t == 0.0) return a;
+      pn_vec3 b = perturb(nm->normal_map->entries[hi].normal, wp, n, depth + 1);
+      return pn_v3_norm(pn_v3_add(pn_v3_scale(a, 1.0 - t), pn_v3_scale(b, t)));
+    }
+    if (nm->bump_size == 0.0) return n;
+    pn_vec3 s = slope(nm, p);
+    if (nm->has_xform) s = pn_xform_normal(&nm->xform, s);
+    /* only the part across the surface tilts it */
+    s = pn_v3_madd(s, n, -pn_v3_dot(s, n));
+    pn_vec3 r = pn_v3_madd(n, s, nm->bump_size);
+    return pn_v3_len(r) > 0.0 ? pn_v3_norm(r) : n;
+  }
+  return n;
+}
+
+pn_vec3 pn_normal_perturb(const pn_normal *nm, pn_vec3 world_point, pn_vec3 n) {
+  return perturb(nm, world_point, n, 0);
+}

@@ -1,0 +1,306 @@
+/* pattern.c — POV-Ray 3.7's patterns as pure functions of a pattern-space point: block
+ * patterns (checker, hexagon, brick), regular ones (gradient, radial, onion, leopard, spiral,
+ * quilted) and noise-based ones (bozo, spotted, bumps, dents, wrinkles, granite, marble, wood,
+ * agate, crackle, ripples, waves), then frequency, phase and the wave types. */
+#include <math.h>
+#include <string.h>
+#include "noise.h"
+#include "pattern.h"
+#include "texture.h"
+
+#define TWO_PI (2.0 * M_PI)
+
+bool pn_pattern_is_block(pn_pattern pat) {
+  return pat == PN_PATTERN_CHECKER || pat == PN_PATTERN_HEXAGON || pat == PN_PATTERN_BRICK;
+}
+
+int pn_pattern_block_count(pn_pattern pat) {
+  return pat == PN_PATTERN_HEXAGON ? 3 : pn_pattern_is_block(pat) ? 2 : 0;
+}
+
+void pn_pattern_mods_default(pn_pattern pat, pn_pattern_mods *m) {
+  memset(m, 0, sizeof *m);
+  m->octaves = 6;
+  m->omega = 0.5;
+  m->lambda = 2.0;
+  m->frequency = 1.0;
+  m->wave_exponent = 1.0;
+  switch (pat) {
+  case PN_PATTERN_GRADIENT: m->vector = pn_v3(1, 0, 0); break;
+  case PN_PATTERN_BRICK: m->vector = pn_v3(8, 3, 4.5); m->value[0] = 0.5; break;
+  case PN_PATTERN_SPIRAL1: case PN_PATTERN_SPIRAL2: m->value[0] = 1.0; break;
+  case PN_PATTERN_AGATE: m->value[0] = 1.0; break;
+  case PN_PATTERN_QUILTED: m->value[0] = 1.0; m->value[1] = 1.0; break;
+  default: break;
+  }
+}
+
+/* ---- block patterns */
+
+static double cell(double v) { return floor(v + PN_CHECKER_OFFSET); }
+
+static int checker(pn_vec3 p) {
+  double s = cell(p.x) + cell(p.y) + cell(p.z);
+  return fmod(fabs(s), 2.0) >= 1.0;
+}
+
+/* Hexagons of unit side in the x-z plane, flat sides facing ±z, one centred on the origin;
+ * three colours so that no two neighbours share one (the origin's is 0). */
+static int hexagon(pn_vec3 p) {
+  const double s3 = sqrt(3.0);
+  /* axial coordinates of the hexagon holding (x, z) (pointy along x, columns 1.5 apart) */
+  double q = (2.0 / 3.0) * p.x;
+  double r = (-1.0 / 3.0) * p.x + (s3 / 3.0) * p.z;
+  double cx = q, cz = -q - r, cy = r;   /* cube coordinates, rounded to the nearest centre */
+  double rx = round(cx), ry = round(cy), rz = round(cz);
+  double dx = fabs(rx - cx), dy = fabs(ry - cy), dz = fabs(rz - cz);
+  if (dx > dy && dx > dz) rx = -ry - rz;
+  else if (dy > dz) ry = -rx - rz;
+  long k = (long)(rx - ry);
+  k %= 3;
+  if (k < 0) k += 3;
+  return (int)k;
+}
+
+/* POV-Ray's brick: rows of brick_size.y, bricks brick_size.x long, alternate rows (and
+ * layers along z) offset by half a brick; mortar of the given width around each brick.
+ * 0 = mortar, 1 = brick. */
+static int brick(pn_vec3 p, const pn_pattern_mods *m) {
+  double bx = m->vector.x, by = m->vector.y, bz = m->vector.z, mortar = m->value[0];
+  if (!(bx > 0) || !(by > 0) || !(bz > 0)) return 1;
+  double x = p.x, y = p.y, z = p.z;
+  double row = floor(y / by), layer = floor(z / bz);
+  if (fmod(fabs(row), 2.0) >= 1.0) { x += bx * 0.5; z += bz * 0.5; }
+  if (fmod(fabs(layer), 2.0) >= 1.0) x += bx * 0.5;
+  double fx = x - bx * floor(x / bx), fy = y - by * floor(y / by), fz = z - bz * floor(z / bz);
+  double h = mortar * 0.5;
+  bool in_mortar = fx < h || fx > bx - h || fy < h || fy > by - h || fz < h || fz > bz - h;
+  return in_mortar ? 0 : 1;
+}
+
+/* ---- regular patterns */
+
+static double frac(double v) { return v - floor(v); }
+
+static double gradient(pn_vec3 p, const pn_pattern_mods *m) {
+  return pn_v3_dot(p, m->vector);
+}
+
+/* The angle about y, 0..1, starting at -z?: POV-Ray's radial runs counter-clockwise seen
+ * from +y, beginning on the +x axis. */
+static double radial(pn_vec3 p) {
+  double a = atan2(p.z, p.x) / TWO_PI;
+  return a < 0.0 ? a + 1.0 : a;
+}
+
+static double leopard(pn_vec3 p) {
+  double s = (sin(p.x) + sin(p.y) + sin(p.z)) / 3.0;
+  return s * s;
+}
+
+/* spiral1: arms winding about z, advancing along z; spiral2: two opposed sets. */
+static double spiral(pn_vec3 p, double arms, bool two) {
+  double r = sqrt(p.x * p.x + p.y * p.y);
+  double a = atan2(p.y, p.x) / TWO_PI;
+  double v1 = frac(p.z + r + arms * a);
+  if (!two) return v1;
+  double v2 = frac(p.z + r - arms * a);
+  return 0.5 * (v1 + v2);
+}
+
+/* quilted: each axis' distance from its cell centre through a cubic with the two controls;
+ * the largest one wins. */
+static double quilted(pn_vec3 p, const pn_pattern_mods *m) {
+  double c0 = m->value[0], c1 = m->value[1];
+  double d = 0.0;
+  for (int a = 0; a < 3; a++) {
+    double t = fabs(frac(pn_v3_comp(p, a)) - 0.5) * 2.0;
+    if (t > d) d = t;
+  }
+  double u = 1.0 - d;
+  return 3.0 * c0 * d * u * u + 3.0 * c1 * d * d * u + d * d * d;
+}
+
+/* ---- noise patterns */
+
+static double granite(pn_vec3 p) {
+  double sum = 0.0, f = 1.0;
+  for (int i = 0; i < 6; i++) {
+    sum += fabs(0.5 - pn_noise_noise(pn_v3_scale(p, 4.0 * f))) / f;
+    f *= 2.0;
+  }
+  return sum;
+}
+
+static double wrinkles(pn_vec3 p) {
+  double sum = 0.0, f = 1.0;
+  for (int i = 0; i < 10; i++) {
+    sum += fabs(2.0 * pn_noise_noise(pn_v3_scale(p, f)) - 1.0) / f;
+    f *= 2.0;
+  }
+  double v = sum * 0.5;
+  return v > 1.0 ? 1.0 : v;
+}
+
+/* A deterministic pseudo-random point in the unit cell (i, j, k). */
+static pn_vec3 cell_point(long i, long j, long k) {
+  unsigned long h = (unsigned long)i * 73856093UL ^ (unsigned long)j * 19349663UL ^
+                    (unsigned long)k * 83492791UL;
+  double c[3];
+  for (int a = 0; a < 3; a++) {
+    h = h * 6364136223846793005UL + 1442695040888963407UL;
+    c[a] = (double)((h >> 33) & 0xffffff) / 16777216.0;
+  }
+  return pn_v3((double)i + c[0], (double)j + c[1], (double)k + c[2]);
+}
+
+/* crackle (form <-1,1,0>, metric 2): distance to the second nearest cell point minus the
+ * distance to the nearest. */
+static double crackle(pn_vec3 p) {
+  if (!isfinite(p.x) || !isfinite(p.y) || !isfinite(p.z)) return 0.0;
+  long ci = (long)floor(p.x), cj = (long)floor(p.y), ck = (long)floor(p.z);
+  double d1 = INFINITY, d2 = INFINITY;
+  for (long i = ci - 1; i <= ci + 1; i++)
+    for (long j = cj - 1; j <= cj + 1; j++)
+      for (long k = ck - 1; k <= ck + 1; k++) {
+        double d = pn_v3_len(pn_v3_sub(p, cell_point(i, j, k)));
+        if (d < d1) { d2 = d1; d1 = d; }
+        else if (d < d2) d2 = d;
+      }
+  double v = d2 - d1;
+  return v > 1.0 ? 1.0 : v;
+}
+
+/* The ten fixed wave sources of ripples and waves (in the unit cube about the origin). */
+#define N_SOURCES PN_PATTERN_N_SOURCES
+pn_vec3 pn_pattern_source(int i) {
+  return pn_v3_sub(cell_point(i, 17, -5), pn_v3(i + 0.5, 17.5, -4.5));
+}
+#define source pn_pattern_source
+
+static double ripples(pn_vec3 p, const pn_pattern_mods *m) {
+  double sum = 0.0;
+  for (int i = 0; i < N_SOURCES; i++) {
+    double d = pn_v3_len(pn_v3_sub(p, source(i)));
+    sum += frac(d * m->frequency + m->phase);
+  }
+  return sum / N_SOURCES;
+}
+
+static double waves(pn_vec3 p, const pn_pattern_mods *m) {
+  double sum = 0.0;
+  for (int i = 0; i < N_SOURCES; i++) {
+    double d = pn_v3_len(pn_v3_sub(p, source(i)));
+    sum += cos(TWO_PI * (d * m->frequency + m->phase)) / (i + 1.0);
+  }
+  double v = 0.5 + 0.5 * sum / 2.928968;   /* the sum of 1/(i+1) for i < 10 */
+  return v;
+}
+
+/* ---- classic turbulence (built into marble, wood, agate, spirals) */
+
+static bool has_turb(const pn_pattern_mods *m) {
+  return m->turbulence.x != 0.0 || m->turbulence.y != 0.0 || m->turbulence.z != 0.0;
+}
+
+static int octaves(const pn_pattern_mods *m) {
+  return m->octaves > 0 ? (m->octaves > 10 ? 10 : m->octaves) : 6;
+}
+
+static double turb(const pn_pattern_mods *m, pn_vec3 p) {
+  return pn_noise_turbulence(p, octaves(m), m->omega, m->lambda);
+}
+
+static bool classic_turbulence(pn_pattern pat) {
+  return pat == PN_PATTERN_MARBLE || pat == PN_PATTERN_WOOD || pat == PN_PATTERN_AGATE ||
+         pat == PN_PATTERN_SPIRAL1 || pat == PN_PATTERN_SPIRAL2;
+}
+
+static double agate(pn_vec3 p, const pn_pattern_mods *m) {
+  double t = pn_noise_turbulence(p, 7, 0.5, 2.0) * m->value[0];
+  double v = 0.5 * (sin(TWO_PI * (p.z * 0.5 + t)) + 1.0);
+  return pow(v, 0.77);
+}
+
+double pn_pattern_raw(pn_pattern pat, const pn_pattern_mods *m, pn_vec3 p) {
+  bool t = has_turb(m);
+  switch (pat) {
+  case PN_PATTERN_SOLID: return 0.0;
+  case PN_PATTERN_CHECKER: return checker(p);
+  case PN_PATTERN_HEXAGON: return hexagon(p);
+  case PN_PATTERN_BRICK: return brick(p, m);
+  case PN_PATTERN_GRADIENT: return gradient(p, m);
+  case PN_PATTERN_RADIAL: return radial(p);
+  case PN_PATTERN_ONION: return pn_v3_len(p);
+  case PN_PATTERN_LEOPARD: return leopard(p);
+  case PN_PATTERN_SPIRAL1:
+  case PN_PATTERN_SPIRAL2:
+    return spiral(p, m->value[0], pat == PN_PATTERN_SPIRAL2) +
+           (t ? m->turbulence.x * turb(m, p) : 0.0);
+  case PN_PATTERN_AGATE: return agate(p, m);
+  case PN_PATTERN_BOZO:
+  case PN_PATTERN_SPOTTED:
+  case PN_PATTERN_BUMPS: return pn_noise_noise(p);
+  case PN_PATTERN_DENTS: { double n = pn_noise_noise(p); return n * n * n; }
+  case PN_PATTERN_GRANITE: return granite(p);
+  case PN_PATTERN_MARBLE: return p.x + (t ? m->turbulence.x * turb(m, p) : 0.0);
+  case PN_PATTERN_WOOD: {
+    if (t) {
+      pn_vec3 d = pn_noise_dturbulence(p, octaves(m), m->omega, m->lambda);
+      p = pn_v3_add(p, pn_v3_mul(d, m->turbulence));
+    }
+    return sqrt(p.x * p.x + p.y * p.y);
+  }
+  case PN_PATTERN_RIPPLES: return ripples(p, m);
+  case PN_PATTERN_WAVES: return waves(p, m);
+  case PN_PATTERN_WRINKLES: return wrinkles(p);
+  case PN_PATTERN_CRACKLE: return crackle(p);
+  case PN_PATTERN_QUILTED: return quilted(p, m);
+  case PN_PATTERN_IMAGE_MAP: return 0.0;
+  }
+  return 0.0;
+}
+
+pn_vec3 pn_pattern_warp(pn_pattern pat, const pn_pattern_mods *m, pn_vec3 p) {
+  if (has_turb(m) && !classic_turbulence(pat)) {
+    pn_vec3 d = pn_noise_dturbulence(p, octaves(m), m->omega, m->lambda);
+    p = pn_v3_add(p, pn_v3_mul(d, m->turbulence));
+  }
+  for (int i = 0; i < m->n_warps; i++) {
+    const pn_warp *w = &m->warps[i];
+    int oct = w->octaves > 0 ? (w->octaves > 10 ? 10 : w->octaves) : 6;
+    pn_vec3 d = pn_noise_dturbulence(p, oct, w->omega, w->lambda);
+    p = pn_v3_add(p, pn_v3_mul(d, w->turbulence));
+  }
+  return p;
+}
+
+static pn_wave default_wave(pn_pattern pat) {
+  return pat == PN_PATTERN_MARBLE || pat == PN_PATTERN_WOOD ? PN_WAVE_TRIANGLE : PN_WAVE_RAMP;
+}
+
+double pn_pattern_wave(pn_pattern pat, const pn_pattern_mods *m, double raw) {
+  double v = raw;
+  /* ripples and waves use frequency and phase per source */
+  if (pat != PN_PATTERN_RIPPLES && pat != PN_PATTERN_WAVES) v = v * m->frequency + m->phase;
+  pn_wave w = m->wave == PN_WAVE_DEFAULT ? default_wave(pat) : m->wave;
+  if (!isfinite(v)) return 0.0;
+  double f = frac(v);
+  switch (w) {
+  case PN_WAVE_DEFAULT:
+  case PN_WAVE_RAMP: return f;
+  case PN_WAVE_TRIANGLE: f = frac(v); return f < 0.5 ? 2.0 * f : 2.0 * (1.0 - f);
+  case PN_WAVE_SINE: return 0.5 + 0.5 * sin(TWO_PI * v);
+  case PN_WAVE_SCALLOP: return fabs(sin(M_PI * v));
+  case PN_WAVE_CUBIC: return f * f * (3.0 - 2.0 * f);
+  case PN_WAVE_POLY: return pow(f, m->wave_exponent);
+  }
+  return f;
+}
+
+double pn_pattern_eval(pn_pattern pat, const pn_pattern_mods *m, pn_vec3 p) {
+  p = pn_pattern_warp(pat, m, p);
+  double raw = pn_pattern_raw(pat, m, p);
+  if (pn_pattern_is_block(pat)) return raw;
+  return pn_pattern_wave(pat, m, raw);
+}

@@ -1,0 +1,253 @@
+/* test_patterns.c — pattern values at known points (the deterministic patterns exactly), wave
+ * types, noise range and character, colour-map lookups, block pigments, layered textures and
+ * texture maps resolved into parts, normal perturbation. */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+#include "check.h"
+#include "noise.h"
+#include "normal.h"
+#include "pattern.h"
+#include "scene.h"
+#include "texture.h"
+
+#define TOL 1e-12
+
+static double eval(pn_pattern pat, pn_vec3 p) {
+  pn_pattern_mods m;
+  pn_pattern_mods_default(pat, &m);
+  return pn_pattern_eval(pat, &m, p);
+}
+
+static void test_regular(void) {
+  CHECK_NEAR(eval(PN_PATTERN_CHECKER, pn_v3(0.5, 0.5, 0.5)), 0, TOL);
+  CHECK_NEAR(eval(PN_PATTERN_CHECKER, pn_v3(1.5, 0.5, 0.5)), 1, TOL);
+  CHECK_NEAR(eval(PN_PATTERN_CHECKER, pn_v3(-0.5, 0.5, 0.5)), 1, TOL);
+  CHECK_NEAR(eval(PN_PATTERN_CHECKER, pn_v3(0.5, -1e-11, 0.5)), 0, TOL);   /* the offset */
+  CHECK_NEAR(eval(PN_PATTERN_GRADIENT, pn_v3(0.25, 7, 7)), 0.25, TOL);
+  CHECK_NEAR(eval(PN_PATTERN_GRADIENT, pn_v3(1.75, 0, 0)), 0.75, TOL);
+  CHECK_NEAR(eval(PN_PATTERN_GRADIENT, pn_v3(-0.25, 0, 0)), 0.75, TOL);
+  CHECK_NEAR(eval(PN_PATTERN_ONION, pn_v3(0, 0.5, 0)), 0.5, TOL);
+  CHECK_NEAR(eval(PN_PATTERN_ONION, pn_v3(3, 4, 0.0)), 0.0, TOL);   /* |p| = 5 */
+  CHECK_NEAR(eval(PN_PATTERN_ONION, pn_v3(0, 1.25, 0)), 0.25, 1e-12);
+  double s = (sin(1.0) + sin(2.0) + sin(0.5)) / 3.0;
+  CHECK_NEAR(eval(PN_PATTERN_LEOPARD, pn_v3(1, 2, 0.5)), s * s, TOL);
+  CHECK_NEAR(eval(PN_PATTERN_RADIAL, pn_v3(1, 0, 0)), 0.0, TOL);
+  CHECK_NEAR(eval(PN_PATTERN_RADIAL, pn_v3(0, 0, 1)), 0.25, TOL);
+  CHECK_NEAR(eval(PN_PATTERN_RADIAL, pn_v3(-1, 5, 0)), 0.5, TOL);
+  /* marble without turbulence: x through a triangle wave */
+  CHECK_NEAR(eval(PN_PATTERN_MARBLE, pn_v3(0.25, 0, 0)), 0.5, TOL);
+  CHECK_NEAR(eval(PN_PATTERN_MARBLE, pn_v3(0.75, 0, 0)), 0.5, TOL);
+  CHECK_NEAR(eval(PN_PATTERN_MARBLE, pn_v3(0.5, 0, 0)), 1.0, TOL);
+  /* wood: distance from the z axis, triangle wave */
+  CHECK_NEAR(eval(PN_PATTERN_WOOD, pn_v3(0.3, 0.4, 9)), 1.0, TOL);
+  CHECK_NEAR(eval(PN_PATTERN_WOOD, pn_v3(0.6, 0.8, 9)), 0.0, 1e-12);
+}
+
+static void test_blocks(void) {
+  /* hexagon: the origin's hexagon is 0, its neighbours 1 and 2, never the same side by side */
+  CHECK_NEAR(eval(PN_PATTERN_HEXAGON, pn_v3(0, 0, 0)), 0, TOL);
+  CHECK_NEAR(eval(PN_PATTERN_HEXAGON, pn_v3(0.3, 0, 0.2)), 0, TOL);
+  double a = eval(PN_PATTERN_HEXAGON, pn_v3(1.5, 0, 0.866)),
+         b = eval(PN_PATTERN_HEXAGON, pn_v3(0, 0, 1.732));
+  CHECK(a != 0 && b != 0 && a != b);
+  CHECK_NEAR(eval(PN_PATTERN_HEXAGON, pn_v3(0, 0, 3 * 1.7320508)), 0, TOL);
+  /* brick: mortar at the origin's corner, brick inside; odd rows offset by half a brick */
+  CHECK_NEAR(eval(PN_PATTERN_BRICK, pn_v3(0.1, 0.1, 0.1)), 0, TOL);
+  CHECK_NEAR(eval(PN_PATTERN_BRICK, pn_v3(4, 1.5, 2)), 1, TOL);
+  CHECK_NEAR(eval(PN_PATTERN_BRICK, pn_v3(8.0, 1.5, 2)), 0, TOL);
+  CHECK_NEAR(eval(PN_PATTERN_BRICK, pn_v3(8.0, 4.5, 2)), 1, TOL);   /* row 1: shifted */
+  CHECK_NEAR(eval(PN_PATTERN_BRICK, pn_v3(4.0, 4.5, 2)), 0, TOL);
+  CHECK(pn_pattern_block_count(PN_PATTERN_HEXAGON) == 3);
+  CHECK(pn_pattern_block_count(PN_PATTERN_BRICK) == 2);
+  CHECK(pn_pattern_block_count(PN_PATTERN_BOZO) == 0);
+}
+
+static void test_waves(void) {
+  pn_pattern_mods m;
+  pn_pattern_mods_default(PN_PATTERN_GRADIENT, &m);
+  m.frequency = 2.0;
+  m.phase = 0.1;
+  CHECK_NEAR(pn_pattern_wave(PN_PATTERN_GRADIENT, &m, 0.3), 0.7, TOL);
+  m.frequency = 1.0;
+  m.phase = 0.0;
+  m.wave = PN_WAVE_TRIANGLE;
+  CHECK_NEAR(pn_pattern_wave(PN_PATTERN_GRADIENT, &m, 0.25), 0.5, TOL);
+  CHECK_NEAR(pn_pattern_wave(PN_PATTERN_GRADIENT, &m, 0.75), 0.5, TOL);
+  m.wave = PN_WAVE_SINE;
+  CHECK_NEAR(pn_pattern_wave(PN_PATTERN_GRADIENT, &m, 0.25), 1.0, TOL);
+  m.wave = PN_WAVE_SCALLOP;
+  CHECK_NEAR(pn_pattern_wave(PN_PATTERN_GRADIENT, &m, 0.5), 1.0, TOL);
+  m.wave = PN_WAVE_CUBIC;
+  CHECK_NEAR(pn_pattern_wave(PN_PATTERN_GRADIENT, &m, 0.5), 0.5, TOL);
+  CHECK_NEAR(pn_pattern_wave(PN_PATTERN_GRADIENT, &m, 0.25), 0.15625, TOL);
+  m.wave = PN_WAVE_POLY;
+  m.wave_exponent = 2.0;
+  CHECK_NEAR(pn_pattern_wave(PN_PATTERN_GRADIENT, &m, 0.5), 0.25, TOL);
+}
+
+/* Noise: 0..1 about 0.5, half at lattice points, features about a unit across, turbulence
+ * growing with octaves; the noise patterns stay in 0..1. */
+static void test_noise(void) {
+  double lo = 1, hi = 0, sum = 0, sum2 = 0, corr_near = 0, corr_far = 0;
+  int n = 0;
+  for (int i = 0; i < 40; i++)
+    for (int j = 0; j < 40; j++) {
+      pn_vec3 p = pn_v3(i * 0.37 + 0.11, j * 0.29 - 3.3, i * 0.13 + j * 0.07);
+      double v = pn_noise_noise(p);
+      double vn = pn_noise_noise(pn_v3_add(p, pn_v3(0.05, 0, 0)));
+      double vf = pn_noise_noise(pn_v3_add(p, pn_v3(5.5, 0, 0)));
+      lo = fmin(lo, v);
+      hi = fmax(hi, v);
+      sum += v;
+      sum2 += v * v;
+      corr_near += (v - 0.5) * (vn - 0.5);
+      corr_far += (v - 0.5) * (vf - 0.5);
+      n++;
+    }
+  double mean = sum / n, var = sum2 / n - mean * mean;
+  CHECK(lo >= 0.0 && hi <= 1.0);
+  CHECK(lo < 0.3 && hi > 0.7);
+  CHECK_NEAR(mean, 0.5, 0.05);
+  CHECK(var > 0.005);
+  CHECK(corr_near > 0.8 * var * n);           /* smooth at 1/20 of a unit */
+  CHECK(fabs(corr_far) < 0.3 * var * n);      /* unrelated 5.5 units apart */
+  CHECK_NEAR(pn_noise_noise(pn_v3(3, -2, 7)), 0.5, TOL);   /* lattice points */
+  CHECK(pn_noise_noise(pn_v3(0.3, 0.2, 0.1)) == pn_noise_noise(pn_v3(0.3, 0.2, 0.1)));
+  pn_vec3 q = pn_v3(0.4, 1.3, -0.7);
+  CHECK_NEAR(pn_noise_turbulence(q, 1, 0.5, 2), pn_noise_noise(q), TOL);
+  CHECK(pn_noise_turbulence(q, 6, 0.5, 2) > pn_noise_turbulence(q, 1, 0.5, 2));
+  CHECK(pn_noise_turbulence(q, 6, 0.5, 2) < 2.0);
+  pn_pattern noisy[] = {PN_PATTERN_BOZO, PN_PATTERN_SPOTTED, PN_PATTERN_BUMPS, PN_PATTERN_DENTS,
+                        PN_PATTERN_GRANITE, PN_PATTERN_WRINKLES, PN_PATTERN_CRACKLE,
+                        PN_PATTERN_AGATE, PN_PATTERN_RIPPLES, PN_PATTERN_WAVES,
+                        PN_PATTERN_SPIRAL1, PN_PATTERN_SPIRAL2, PN_PATTERN_QUILTED};
+  for (size_t k = 0; k < sizeof noisy / sizeof noisy[0]; k++) {
+    double mn = 1, mx = 0;
+    for (int i = 0; i < 200; i++) {
+      double v = eval(noisy[k], pn_v3(i * 0.173, i * 0.311 - 5, i * 0.057 + 1));
+      mn = fmin(mn, v);
+      mx = fmax(mx, v);
+    }
+    if (!(mn >= 0.0 && mx <= 1.0 && mx > mn)) fprintf(stderr, "pattern %d: %g..%g\n", (int)noisy[k], mn, mx);
+    CHECK(mn >= 0.0 && mx <= 1.0 && mx > mn);
+  }
+}
+
+static pn_pigment solid(double r, double g, double b, double f, double t) {
+  pn_pigment p;
+  memset(&p, 0, sizeof p);
+  p.pattern = PN_PATTERN_SOLID;
+  p.color.c[0] = r; p.color.c[1] = g; p.color.c[2] = b; p.color.c[3] = f; p.color.c[4] = t;
+  return p;
+}
+
+static void test_maps(void) {
+  pn_map_entry e[3];
+  memset(e, 0, sizeof e);
+  e[0].value = 0.2; e[0].color.c[0] = 1;
+  e[1].value = 0.6; e[1].color.c[1] = 1;
+  e[2].value = 0.6; e[2].color.c[2] = 1;
+  pn_map map = {e, 3};
+  CHECK_NEAR(pn_map_color(&map, 0.0).c[0], 1, TOL);
+  CHECK_NEAR(pn_map_color(&map, 0.4).c[0], 0.5, TOL);
+  CHECK_NEAR(pn_map_color(&map, 0.4).c[1], 0.5, TOL);
+  CHECK_NEAR(pn_map_color(&map, 0.9).c[2], 1, TOL);
+  CHECK_NEAR(pn_map_color(NULL, 0.3).c[1], 0.3, TOL);   /* default: black to white */
+
+  pn_pigment grad;
+  memset(&grad, 0, sizeof grad);
+  grad.pattern = PN_PATTERN_GRADIENT;
+  pn_pattern_mods_default(PN_PATTERN_GRADIENT, &grad.mods);
+  grad.color_map = &map;
+  CHECK_NEAR(pn_pigment_eval(&grad, pn_v3(1.4, 0, 0)).c[1], 0.5, TOL);
+  pn_pigment a = solid(1, 0, 0, 0, 0), b = solid(0, 0, 1, 0, 0);
+  pn_map_entry pe[2];
+  memset(pe, 0, sizeof pe);
+  pe[0].value = 0; pe[0].pigment = &a;
+  pe[1].value = 1; pe[1].pigment = &b;
+  pn_map pmap = {pe, 2};
+  grad.color_map = NULL;
+  grad.pigment_map = &pmap;
+  pn_color5 c = pn_pigment_eval(&grad, pn_v3(0.25, 0, 0));
+  CHECK_NEAR(c.c[0], 0.75, TOL);
+  CHECK_NEAR(c.c[2], 0.25, TOL);
+  /* hexagon with three sub-pigments */
+  pn_pigment hex, s3 = solid(0, 1, 0, 0, 0);
+  memset(&hex, 0, sizeof hex);
+  hex.pattern = PN_PATTERN_HEXAGON;
+  pn_pattern_mods_default(PN_PATTERN_HEXAGON, &hex.mods);
+  hex.sub[0] = &a; hex.sub[1] = &b; hex.sub[2] = &s3;
+  CHECK_NEAR(pn_pigment_eval(&hex, pn_v3(0.1, 0, 0.1)).c[0], 1, TOL);
+}
+
+static void test_textures(void) {
+  pn_finish fin;
+  pn_finish_default(&fin);
+  pn_pigment top = solid(1, 0, 0, 0.5, 0.25), bottom = solid(0, 1, 0, 0, 0);
+  pn_texture lower = {&bottom, NULL, &fin, NULL, NULL, {0}};
+  pn_texture upper = {&top, NULL, &fin, NULL, &lower, {0}};
+  pn_tex_part parts[PN_TEXTURE_MAX_PARTS];
+  int n = pn_texture_parts(&upper, pn_v3(0, 0, 0), parts, PN_TEXTURE_MAX_PARTS);
+  CHECK(n == 2);
+  CHECK(!parts[0].bottom && parts[1].bottom);
+  CHECK_NEAR(parts[0].weight.r, 1, TOL);
+  /* the lower layer shows through filter * colour + transmit of the upper one */
+  CHECK_NEAR(parts[1].weight.r, 0.75, TOL);
+  CHECK_NEAR(parts[1].weight.g, 0.25, TOL);
+  pn_rgb sf = pn_texture_shadow_filter(&upper, pn_v3(0, 0, 0));
+  CHECK_NEAR(sf.r, 0, TOL);   /* the opaque bottom layer stops the light */
+
+  /* texture_map by gradient x between the two textures */
+  pn_texture t1 = {&top, NULL, &fin, NULL, NULL, {0}}, t2 = {&bottom, NULL, &fin, NULL, NULL, {0}};
+  pn_map_entry te[2];
+  memset(te, 0, sizeof te);
+  te[0].value = 0; te[0].texture = &t1;
+  te[1].value = 1; te[1].texture = &t2;
+  pn_map tmap = {te, 2};
+  pn_pigment mp;
+  memset(&mp, 0, sizeof mp);
+  mp.pattern = PN_PATTERN_GRADIENT;
+  pn_pattern_mods_default(PN_PATTERN_GRADIENT, &mp.mods);
+  mp.pigment_map = &tmap;
+  pn_texture mapped = {NULL, NULL, NULL, &mp, NULL, {0}};
+  n = pn_texture_parts(&mapped, pn_v3(0.25, 0, 0), parts, PN_TEXTURE_MAX_PARTS);
+  CHECK(n == 2);
+  CHECK_NEAR(parts[0].weight.g, 0.75, TOL);
+  CHECK_NEAR(parts[1].weight.g, 0.25, TOL);
+  sf = pn_texture_shadow_filter(&t1, pn_v3(0, 0, 0));
+  CHECK_NEAR(sf.r, 0.75, TOL);
+  CHECK_NEAR(sf.g, 0.25, TOL);
+}
+
+static void test_normals(void) {
+  pn_normal nm;
+  memset(&nm, 0, sizeof nm);
+  nm.pattern = PN_PATTERN_BUMPS;
+  nm.bump_size = 0.0;
+  pn_pattern_mods_default(PN_PATTERN_BUMPS, &nm.mods);
+  pn_vec3 n = pn_v3(0, 1, 0);
+  pn_vec3 r = pn_normal_perturb(&nm, pn_v3(0.3, 0, 0.7), n);
+  CHECK_NEAR(r.y, 1, TOL);
+  nm.bump_size = 0.5;
+  r = pn_normal_perturb(&nm, pn_v3(0.3, 0, 0.7), n);
+  CHECK_NEAR(pn_v3_len(r), 1, 1e-12);
+  CHECK(r.y < 1.0 && r.y > 0.0);
+  /* a gradient x normal tilts the normal against +x, by atan(bump_size) */
+  nm.pattern = PN_PATTERN_GRADIENT;
+  pn_pattern_mods_default(PN_PATTERN_GRADIENT, &nm.mods);
+  r = pn_normal_perturb(&nm, pn_v3(0.5, 0, 0), n);
+  CHECK_NEAR(r.x, -0.5 / sqrt(1.25), 1e-6);
+  CHECK(pn_normal_perturb(NULL, pn_v3(0, 0, 0), n).y == 1.0);
+}
+
+int main(void) {
+  test_regular();
+  test_blocks();
+  test_waves();
+  test_noise();
+  test_maps();
+  test_textures();
+  test_normals();
+  return check_summary("test_patterns");
+}
