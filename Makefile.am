@@ -27,7 +27,9 @@ CORE = src/vec.h src/xform.c src/xform.h src/color.h src/scene.c src/scene.h src
 # --- geometry and acceleration (issue 4): shapes, CSG, BVH, ray queries
 GEOM = \
 	src/shape.h src/shape_sphere.c src/shape_plane.c src/shape_box.c \
-	src/trace.c src/trace.h
+	src/shape_cylinder.c src/shape_cone.c src/shape_torus.c src/shape_disc.c \
+	src/shape_triangle.c src/shape_polygon.c src/shape_mesh.c \
+	src/csg.c src/csg.h src/bvh.c src/bvh.h src/trace.c src/trace.h
 
 # --- shading (issue 5): patterns, textures, lighting
 SHADING = \

@@ -57,6 +57,22 @@ dnl --- optional peers
 AC_PATH_PROG([POVRAY], [povray], [])
 AC_SUBST([POVRAY])
 
+dnl --- optional: Embree 3, only as the benchmark's peer (make bench); penumbra never needs it
+AC_ARG_WITH([embree],
+  [AS_HELP_STRING([--with-embree], [benchmark against Embree 3 (default: when found; Debian package libembree-dev)])],
+  [], [with_embree=auto])
+have_embree=no
+AS_IF([test "x$with_embree" != "xno"], [
+  PKG_CHECK_MODULES([EMBREE], [embree3], [have_embree=yes], [
+    dnl Debian's libembree-dev ships no embree3.pc: look for the header and library
+    AC_CHECK_HEADER([embree3/rtcore.h],
+      [AC_CHECK_LIB([embree3], [rtcNewDevice], [have_embree=yes; EMBREE_CFLAGS=; EMBREE_LIBS=-lembree3])])])
+  AS_IF([test "x$have_embree$with_embree" = "xnoyes"],
+    [AC_MSG_ERROR([Embree 3 not found: install the Debian package 'libembree-dev'])])
+])
+AS_IF([test "x$have_embree" = "xyes"], [AC_DEFINE([HAVE_EMBREE], [1], [Embree 3 is available (benchmark only)])])
+AM_CONDITIONAL([HAVE_EMBREE], [test "x$have_embree" = "xyes"])
+
 dnl --- warnings and sanitizers
 WARN_CFLAGS="-Wall -Wextra -Wshadow -Wmissing-prototypes -Wstrict-prototypes -Wpointer-arith -Wformat=2 -Wundef"
 AC_SUBST([WARN_CFLAGS])

@@ -17,8 +17,9 @@ static void box_bounds(const pn_object *obj, pn_vec3 *lo, pn_vec3 *hi) {
   *hi = pn_v3(h[0], h[1], h[2]);
 }
 
-static bool box_intersect(const pn_object *obj, const pn_ray *ray, double tmin, double tmax,
-                          pn_hit *hit) {
+static bool box_intersect(const pn_object *obj, const void *data, const pn_ray *ray,
+                             double tmin, double tmax, pn_hit *hit) {
+  (void)data;
   double lo[3], hi[3];
   box_corners(obj, lo, hi);
   const double org[3] = {ray->org.x, ray->org.y, ray->org.z};
@@ -51,14 +52,12 @@ static bool box_intersect(const pn_object *obj, const pn_ray *ray, double tmin, 
   p[axis] = side > 0.0 ? hi[axis] : lo[axis];   /* exactly on the face */
   double n[3] = {0.0, 0.0, 0.0};
   n[axis] = side;
-  hit->t = t;
-  hit->point = pn_v3(p[0], p[1], p[2]);
-  hit->normal = pn_v3(n[0], n[1], n[2]);
-  hit->obj = obj;
+  pn_shape_set_hit(hit, obj, t, pn_v3(p[0], p[1], p[2]), pn_v3(n[0], n[1], n[2]));
   return true;
 }
 
-static bool box_inside(const pn_object *obj, pn_vec3 p) {
+static bool box_inside(const pn_object *obj, const void *data, pn_vec3 p) {
+  (void)data;
   double lo[3], hi[3];
   box_corners(obj, lo, hi);
   return p.x > lo[0] && p.x < hi[0] && p.y > lo[1] && p.y < hi[1] && p.z > lo[2] && p.z < hi[2];

@@ -9,21 +9,20 @@ static void plane_bounds(const pn_object *obj, pn_vec3 *lo, pn_vec3 *hi) {
   *hi = pn_v3(INFINITY, INFINITY, INFINITY);
 }
 
-static bool plane_intersect(const pn_object *obj, const pn_ray *ray, double tmin, double tmax,
-                            pn_hit *hit) {
+static bool plane_intersect(const pn_object *obj, const void *data, const pn_ray *ray,
+                             double tmin, double tmax, pn_hit *hit) {
+  (void)data;
   pn_vec3 n = pn_v3(obj->p[0], obj->p[1], obj->p[2]);
   double denom = pn_v3_dot(n, ray->dir);
   if (denom == 0.0) return false;                     /* parallel (or in the plane): no hit */
   double t = (obj->p[3] - pn_v3_dot(n, ray->org)) / denom;
   if (!(t > tmin && t < tmax)) return false;
-  hit->t = t;
-  hit->point = pn_ray_at(ray, t);
-  hit->normal = n;
-  hit->obj = obj;
+  pn_shape_set_hit(hit, obj, t, pn_ray_at(ray, t), n);
   return true;
 }
 
-static bool plane_inside(const pn_object *obj, pn_vec3 p) {
+static bool plane_inside(const pn_object *obj, const void *data, pn_vec3 p) {
+  (void)data;
   return pn_v3_dot(pn_v3(obj->p[0], obj->p[1], obj->p[2]), p) < obj->p[3];
 }
 

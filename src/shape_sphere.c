@@ -11,8 +11,9 @@ static void sphere_bounds(const pn_object *obj, pn_vec3 *lo, pn_vec3 *hi) {
 /* Solves |o + t d - c|^2 = r^2 without the usual cancellations: the discriminant comes from
  * the distance of the centre to the ray's line (accurate for distant spheres), and the two roots
  * from q = -(b + sign(b) sqrt(disc)) as q/a and c/q (accurate for near-tangent and near roots). */
-static bool sphere_intersect(const pn_object *obj, const pn_ray *ray, double tmin, double tmax,
-                             pn_hit *hit) {
+static bool sphere_intersect(const pn_object *obj, const void *data, const pn_ray *ray,
+                             double tmin, double tmax, pn_hit *hit) {
+  (void)data;
   pn_vec3 centre = pn_v3(obj->p[0], obj->p[1], obj->p[2]);
   double r = obj->p[3];
   pn_vec3 oc = pn_v3_sub(ray->org, centre);
@@ -36,14 +37,13 @@ static bool sphere_intersect(const pn_object *obj, const pn_ray *ray, double tmi
   if (t0 > tmin && t0 < tmax) t = t0;
   else if (t1 > tmin && t1 < tmax) t = t1;
   else return false;
-  hit->t = t;
-  hit->point = pn_ray_at(ray, t);
-  hit->normal = pn_v3_sub(hit->point, centre);
-  hit->obj = obj;
+  pn_vec3 p = pn_ray_at(ray, t);
+  pn_shape_set_hit(hit, obj, t, p, pn_v3_sub(p, centre));
   return true;
 }
 
-static bool sphere_inside(const pn_object *obj, pn_vec3 p) {
+static bool sphere_inside(const pn_object *obj, const void *data, pn_vec3 p) {
+  (void)data;
   pn_vec3 d = pn_v3_sub(p, pn_v3(obj->p[0], obj->p[1], obj->p[2]));
   return pn_v3_dot(d, d) < obj->p[3] * obj->p[3];
 }

@@ -96,7 +96,7 @@ static pn_light *light(pn_scene *s, pn_vec3 pos, double i) {
 
 static bool shape_hit(const pn_object *o, pn_vec3 org, pn_vec3 dir, pn_hit *h) {
   pn_ray r = {org, dir, 0};
-  return pn_shape_ops_of(o->shape)->intersect(o, &r, 1e-9, INFINITY, h);
+  return pn_shape_ops_of(o->shape)->intersect(o, NULL, &r, 1e-9, INFINITY, h);
 }
 
 /* ---- shapes */
@@ -119,8 +119,8 @@ static void test_sphere(void) {
   CHECK(shape_hit(s, pn_v3(0, 0.9999, 0), pn_v3(0, 0, 1), &h)); /* near-grazing hit */
   CHECK_NEAR(h.t, 5 - sqrt(1 - 0.9999 * 0.9999), 1e-9);
   pn_ray r = {pn_v3(0, 0, 0), pn_v3(0, 0, 1), 0};
-  CHECK(!ops->intersect(s, &r, 0, 3.9, &h));                 /* beyond tmax */
-  CHECK(ops->intersect(s, &r, 4.5, INFINITY, &h));           /* past the first root */
+  CHECK(!ops->intersect(s, NULL, &r, 0, 3.9, &h));                 /* beyond tmax */
+  CHECK(ops->intersect(s, NULL, &r, 4.5, INFINITY, &h));           /* past the first root */
   CHECK_NEAR(h.t, 6, TOL);
   CHECK(shape_hit(s, pn_v3(0, 0, 5), pn_v3(1, 0, 0), &h));   /* from inside */
   CHECK_NEAR(h.t, 1, TOL);
@@ -132,8 +132,8 @@ static void test_sphere(void) {
   pn_object *far = sphere(0, 0, 1e6, 1);
   CHECK(shape_hit(far, pn_v3(0, 0.5, 0), pn_v3(0, 0, 1), &h));
   CHECK_NEAR(h.t, 1e6 - sqrt(0.75), 1e-6);
-  CHECK(ops->inside(s, pn_v3(0, 0.5, 5)));
-  CHECK(!ops->inside(s, pn_v3(0, 1.5, 5)));
+  CHECK(ops->inside(s, NULL, pn_v3(0, 0.5, 5)));
+  CHECK(!ops->inside(s, NULL, pn_v3(0, 1.5, 5)));
   pn_vec3 lo, hi;
   ops->bounds(s, &lo, &hi);
   CHECK(lo.x == -1 && lo.z == 4 && hi.y == 1 && hi.z == 6);
@@ -155,8 +155,8 @@ static void test_plane(void) {
   CHECK(!shape_hit(p, pn_v3(0, 5, 0), pn_v3(0, 1, 0), &h));   /* away */
   CHECK(shape_hit(p, pn_v3(0, 1 + 1e-6, 0), pn_v3(1, -1e-6, 0), &h)); /* grazing */
   CHECK_NEAR(h.t, 1, 1e-6);
-  CHECK(ops->inside(p, pn_v3(5, 0.5, 5)));
-  CHECK(!ops->inside(p, pn_v3(5, 1.5, 5)));
+  CHECK(ops->inside(p, NULL, pn_v3(5, 0.5, 5)));
+  CHECK(!ops->inside(p, NULL, pn_v3(5, 1.5, 5)));
   pn_vec3 lo, hi;
   ops->bounds(p, &lo, &hi);
   CHECK(isinf(lo.x) && lo.x < 0 && isinf(hi.y) && hi.y > 0);
@@ -188,9 +188,9 @@ static void test_box(void) {
   CHECK_NEAR(h.t, 4, TOL);
   CHECK(!shape_hit(b, pn_v3(-5, 1.001, 0), pn_v3(1, 0, 0), &h));
   CHECK(shape_hit(b, pn_v3(-3, 0, 0), pn_v3(1, 0, 1), &h) == false); /* misses at z */
-  CHECK(ops->inside(b, pn_v3(0.5, -0.5, 0.9)));
-  CHECK(!ops->inside(b, pn_v3(0.5, -0.5, 1.1)));
-  CHECK(!ops->inside(b, pn_v3(1, 0, 0)));                    /* the surface is not inside */
+  CHECK(ops->inside(b, NULL, pn_v3(0.5, -0.5, 0.9)));
+  CHECK(!ops->inside(b, NULL, pn_v3(0.5, -0.5, 1.1)));
+  CHECK(!ops->inside(b, NULL, pn_v3(1, 0, 0)));                    /* the surface is not inside */
   pn_vec3 lo, hi;
   ops->bounds(b, &lo, &hi);
   CHECK(lo.x == -1 && lo.y == -1 && hi.z == 1);
@@ -219,7 +219,7 @@ static void test_instances(void) {
   pn_render_scene rs;
   CHECK(pn_render_scene_init(&rs, &s) == 0);
   CHECK(rs.n_objects == 3 && rs.n_casters == 2);
-  CHECK(!rs.objects[0].identity && rs.objects[2].identity && rs.objects[0].bounded);
+  CHECK(!rs.objects[0].node.identity && rs.objects[2].node.identity && rs.objects[0].bounded);
   CHECK_NEAR(rs.objects[0].lo.x, -2, 1e-6);                  /* world bounds of the ellipsoid */
   CHECK_NEAR(rs.objects[1].hi.x, 10 + sqrt(2), 1e-6);       /* of the rotated box */
   pn_hit h;
@@ -507,11 +507,11 @@ static void test_dump(void) {
   if (!f) return;
   pn_scene_dump(&s, f);
   fclose(f);
-  CHECK(strstr(buf, "camera location <0,1,-3> direction <0,0,1> right <1.33,0,0> up <0,1,0>\n"));
-  CHECK(strstr(buf, "light <1,2,3> color <0.5,0.5,0.5>\n"));
-  CHECK(strstr(buf, "sphere center <0,1,2> radius 0.5 flags no_shadow|hollow "
-                    "transform [0 0 1 0 0 1 0 0 -1 0 0 0]\n"));
-  CHECK(strstr(buf, "  finish ambient <0.1,0.1,0.1> emission <0,0,0> diffuse 0.6 brilliance 1 "
+  CHECK(strstr(buf, "camera perspective location <0,1,-3> direction <0,0,1> right <1.33,0,0> "
+                    "up <0,1,0>\n"));
+  CHECK(strstr(buf, "light_source point at <1,2,3> color <0.5,0.5,0.5>\n"));
+  CHECK(strstr(buf, "sphere <0,1,2,0.5> no_shadow hollow matrix <0,0,-1,0,1,0,1,0,0,0,0,0>\n"));
+  CHECK(strstr(buf, "    finish ambient <0.1,0.1,0.1> emission <0,0,0> diffuse 0.6 brilliance 1 "
                     "phong 0 phong_size 40 specular 0 roughness 0.05\n"));
   pn_scene_free(&s);
 }

@@ -1,0 +1,91 @@
+/* bvh.h — a 4-wide bounding volume hierarchy built by binned SAH, with ordered nearest-hit and
+ * any-hit traversal; used twice: over the scene's objects (top level) and over each shared
+ * mesh's triangles (bottom level, object space; instances share it).
+ *
+ * Boxes are floats rounded outwards and padded, so that the float slab test (SSE, four children
+ * at a time) never culls a box that a double-precision ray meets. Building is single-threaded
+ * and deterministic; traversal allocates nothing.
+ */
+#ifndef PN_BVH_H
+#define PN_BVH_H
+
+#include <stdbool.h>
+#include <stddef.h>
+#include <stdint.h>
+#include "vec.h"
+
+#define PN_BVH_LEAF 0x80000000u    /* child code: a leaf, (first << 3) | (count - 1) */
+#define PN_BVH_EMPTY 0xffffffffu   /* child code: no child (its box is empty) */
+#define PN_BVH_MAX_LEAF 8          /* most primitives a leaf holds */
+
+/* One node: the boxes of its four children, structure of arrays. 112 bytes. */
+typedef struct pn_bvh_node {
+  float b[6][4];         /* rows: lo x, lo y, lo z, hi x, hi y, hi z; columns: children */
+  uint32_t child[4];     /* inner child index, PN_BVH_LEAF code, or PN_BVH_EMPTY */
+} pn_bvh_node;
+
+typedef struct pn_bvh {
+  pn_bvh_node *nodes;    /* [n_nodes], nodes[0] the root (16-byte aligned) */
+  size_t n_nodes;
+  uint32_t *prims;       /* [n_prims]: leaf ranges index this, giving primitive ids */
+  size_t n_prims;
+  uint32_t root;         /* child code of the root: node 0, a single leaf, or empty */
+  double lo[3], hi[3];   /* bounds of everything */
+} pn_bvh;
+
+/* Build over n primitives with boxes box[6 i .. 6 i + 5] = lo xyz, hi xyz; leaves hold at most
+ * max_leaf (<= PN_BVH_MAX_LEAF) primitives. 0, or -1 when memory runs out. */
+int pn_bvh_build(pn_bvh *bvh, const double *box, size_t n, int max_leaf);
+void pn_bvh_free(pn_bvh *bvh);
+size_t pn_bvh_bytes(const pn_bvh *bvh);  /* memory of the nodes and the prims array */
+
+/* A ray prepared for traversal. */
+typedef struct pn_bvh_ray {
+  pn_ray ray;            /* the ray itself (double) */
+  float org[4], inv[4];  /* float origin and reciprocal direction */
+  int near[3], far[3];   /* rows of pn_bvh_node.b holding the near and far planes per axis */
+} pn_bvh_ray;
+
+void pn_bvh_ray_init(pn_bvh_ray *r, const pn_ray *ray);
+
+/* Leaf test: primitive prim against the ray in (tmin, *tmax). Nearest-hit queries lower
+ * *tmax to the hit and return true; any-hit queries just return true. */
+typedef bool (*pn_bvh_leaf_fn)(void *ctx, uint32_t prim, const pn_bvh_ray *r, double tmin,
+                               double *tmax);
+
+/* Nearest hit: true when some leaf test returned true (*tmax is the nearest t). */
+bool pn_bvh_nearest(const pn_bvh *bvh, const pn_bvh_ray *r, double tmin, double *tmax,
+                    pn_bvh_leaf_fn leaf, void *ctx);
+/* Any hit: true at the first leaf test that returns true. */
+bool pn_bvh_any(const pn_bvh *bvh, const pn_bvh_ray *r, double tmin, double tmax,
+                pn_bvh_leaf_fn leaf, void *ctx);
+
+/* ---- triangle meshes (bottom level) */
+
+/* One triangle, stored in leaf order: float corners (shared vertices round identically, so
+ * neighbours stay watertight), tested in double. 40 bytes. */
+typedef struct pn_bvh_tri {
+  float v[3][3];         /* corners */
+  uint32_t face;         /* the face's index in its mesh */
+} pn_bvh_tri;
+
+typedef struct pn_bvh_mesh {
+  pn_bvh bvh;            /* over the triangles; its prims array is dropped after building */
+  pn_bvh_tri *tris;      /* [bvh.n_prims] in leaf order */
+} pn_bvh_mesh;
+
+/* A triangle hit. */
+typedef struct pn_bvh_tri_hit {
+  double t, u, v;        /* ray parameter, barycentrics of corners 1 and 2 */
+  uint32_t face;         /* face index */
+  uint32_t tri;          /* index into tris */
+} pn_bvh_tri_hit;
+
+/* Build over n triangles with corners vert[idx[3 f + k]] (idx NULL: 3 f + k). */
+int pn_bvh_mesh_build(pn_bvh_mesh *m, const pn_vec3 *vert, const int *idx, size_t n);
+void pn_bvh_mesh_free(pn_bvh_mesh *m);
+size_t pn_bvh_mesh_bytes(const pn_bvh_mesh *m);  /* nodes + triangles */
+bool pn_bvh_mesh_nearest(const pn_bvh_mesh *m, const pn_bvh_ray *r, double tmin, double tmax,
+                         pn_bvh_tri_hit *hit);
+bool pn_bvh_mesh_any(const pn_bvh_mesh *m, const pn_bvh_ray *r, double tmin, double tmax);
+#endif
