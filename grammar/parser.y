@@ -70,8 +70,9 @@ static void pn_yyerror(const pn_loc *loc, yyscan_t scanner, pn_lexctx *ctx, cons
 %token DEFAULT "'#default'"
 %token LE "'<='" GE "'>='" NE "'!='"
 %token LEXERROR "invalid input"
+%token <str> BADDIRECTIVE "unsupported directive"
 
-%type <node> items item directive elsepart cases params rhs
+%type <node> items item directive elsepart cases params param rhs
 %type <node> expr full primary colorexpr vlist args arglist arg dims inits initlist init member
 
 %destructor { free($$); } <str>
@@ -87,7 +88,7 @@ static void pn_yyerror(const pn_loc *loc, yyscan_t scanner, pn_lexctx *ctx, cons
 %left '+' '-'
 %left '*' '/'
 %precedence UNARY
-%precedence '[' '('
+%precedence '[' '(' '{'
 
 %%
 
@@ -109,6 +110,7 @@ item:
 | '[' items ']'                         { $$ = N(PN_AST_BRACKET, $2, NULL, @$); }
 | expr %prec ITEM                       { $$ = $1; }
 | directive                             { $$ = $1; }
+| directive '{' items '}'               { $$ = N(PN_AST_CONDBLOCK, $1, $3, @$); }
 ;
 
 directive:
@@ -116,9 +118,15 @@ directive:
 | LOCAL IDENT '=' rhs                   { $$ = pn_ast_op(PN_AST_DECLARE, 1, pn_ast_string(PN_AST_IDENT, $2, @2), $4, NULL, @$); }
 | DECLARE IDENT dims '=' rhs            { $$ = pn_ast_named(PN_AST_DECLARE, $2, $5, $3, @$); }
 | LOCAL IDENT dims '=' rhs              { $$ = pn_ast_op(PN_AST_DECLARE, 1, pn_ast_string(PN_AST_IDENT, $2, @2), $5, $3, @$); }
+| DECLARE WORD STRING IDENT '=' rhs     { $$ = pn_ast_named(PN_AST_DECLARE, $4, $6, NULL, @$); free($3); }
+| DECLARE WORD WORD STRING IDENT '=' rhs { $$ = pn_ast_named(PN_AST_DECLARE, $5, $7, NULL, @$); free($4); }
 | UNDEF IDENT                           { $$ = pn_ast_string(PN_AST_UNDEF, $2, @$); }
+| BADDIRECTIVE %prec ITEM               { $$ = pn_ast_string(PN_AST_BADDIRECTIVE, $1, @$); }
+| BADDIRECTIVE '(' items ')'            { $$ = pn_ast_named(PN_AST_BADDIRECTIVE, $1, $3, NULL, @$); }
 | IF '(' full ')' items elsepart END    { $$ = pn_ast_op(PN_AST_IF, 0, $3, $5, $6, @1); }
 | IFDEF '(' IDENT ')' items elsepart END  { $$ = pn_ast_op(PN_AST_IFDEF, 0, pn_ast_string(PN_AST_IDENT, $3, @3), $5, $6, @1); }
+| IFDEF '(' IDENT dims ')' items elsepart END { $$ = pn_ast_op(PN_AST_IFDEF, 2, pn_ast_named(PN_AST_IDENT, $3, $4, NULL, @3), $6, $7, @1); }
+| IFNDEF '(' IDENT dims ')' items elsepart END { $$ = pn_ast_op(PN_AST_IFDEF, 3, pn_ast_named(PN_AST_IDENT, $3, $4, NULL, @3), $6, $7, @1); }
 | IFNDEF '(' IDENT ')' items elsepart END { $$ = pn_ast_op(PN_AST_IFDEF, 1, pn_ast_string(PN_AST_IDENT, $3, @3), $5, $6, @1); }
 | WHILE '(' full ')' items END          { $$ = N(PN_AST_WHILE, $3, $5, @1); }
 | FOR '(' IDENT ',' arglist ')' items END { $$ = pn_ast_named(PN_AST_FOR, $3, $5, $7, @1); }
@@ -136,6 +144,8 @@ directive:
 rhs:
   full %prec ITEM                       { $$ = $1; }
 | WORD '{' items '}'                    { $$ = pn_ast_block($1, $3, @1); }
+| WORD '(' params ')' '{' items '}'     { $$ = pn_ast_op(PN_AST_FUNCTION, 0, $3, $6, NULL, @1); }
+| directive '{' items '}'               { $$ = N(PN_AST_CONDBLOCK, $1, $3, @$); }
 ;
 
 elsepart:
@@ -153,8 +163,13 @@ cases:
 
 params:
   %empty                                { $$ = pn_ast_list(@$); }
-| IDENT                                 { $$ = pn_ast_push(pn_ast_list(@$), pn_ast_string(PN_AST_IDENT, $1, @1)); }
-| params ',' IDENT                      { $$ = pn_ast_push($1, pn_ast_string(PN_AST_IDENT, $3, @3)); }
+| param                                 { $$ = pn_ast_push(pn_ast_list(@$), $1); }
+| params ',' param                      { $$ = pn_ast_push($1, $3); }
+;
+
+param:
+  IDENT                                 { $$ = pn_ast_string(PN_AST_IDENT, $1, @$); }
+| CONST                                 { $$ = pn_ast_param(pn_keyword_name($1), @$); }
 ;
 
 full:
@@ -195,6 +210,7 @@ primary:
 | IDENT %prec ITEM                      { $$ = pn_ast_string(PN_AST_IDENT, $1, @$); }
 | CONST                                 { $$ = pn_ast_kwnode(PN_AST_CONST, $1, NULL, NULL, @$); }
 | '(' full ')'                          { $$ = $2; }
+| '(' directive ')'                     { $$ = N(PN_AST_DIRVALUE, pn_ast_push(pn_ast_list(@2), $2), NULL, @$); }
 | '<' vlist '>'                         { $$ = N(PN_AST_VECTOR, $2, NULL, @$); }
 | FUNC '(' args ')'                     { $$ = pn_ast_kwnode(PN_AST_CALL, $1, $3, NULL, @$); }
 | IDENT '(' args ')'                    { $$ = pn_ast_named(PN_AST_MACROCALL, $1, $3, NULL, @$); }
@@ -211,8 +227,9 @@ member:
 ;
 
 vlist:
-  expr                                  { $$ = pn_ast_push(pn_ast_list(@$), $1); }
-| vlist ',' expr                        { $$ = pn_ast_push($1, $3); }
+  expr %prec ITEM                       { $$ = pn_ast_push(pn_ast_list(@$), $1); }
+| vlist ',' expr %prec ITEM             { $$ = pn_ast_push($1, $3); }
+| vlist expr %prec ITEM                 { $$ = pn_ast_push($1, $2); }
 ;
 
 args:

@@ -15,7 +15,7 @@
   yyextra->offset += (int)yyleng; yylloc->end = yyextra->offset;
 
 static int keyword_token(pn_kw kw, YYSTYPE *val);
-static int directive_token(const char *text, int len, YYLTYPE *loc, pn_lexctx *ctx);
+static int directive_token(const char *text, int len, YYLTYPE *loc, pn_lexctx *ctx, YYSTYPE *lval);
 static char *unescape(const char *text, int len, YYLTYPE *loc);
 static void brace_open(pn_lexctx *ctx, int offset);
 %}
@@ -57,7 +57,7 @@ WORD    [A-Za-z_][A-Za-z0-9_]*
                           return LEXERROR;
                         }
 
-"#"[ \t]*{WORD}         { return directive_token(yytext, (int)yyleng, yylloc, yyextra); }
+"#"[ \t]*{WORD}         { return directive_token(yytext, (int)yyleng, yylloc, yyextra, yylval); }
 
 {WORD}                  {
                           pn_kw kw = pn_keyword_lookup(yytext, (int)yyleng);
@@ -101,7 +101,7 @@ static const struct { const char *name; int token; } directives[] = {
   {"warning", WARNING}, {"error", ERROR}, {"default", DEFAULT},
 };
 
-static int directive_token(const char *text, int len, YYLTYPE *loc, pn_lexctx *ctx) {
+static int directive_token(const char *text, int len, YYLTYPE *loc, pn_lexctx *ctx, YYSTYPE *lval) {
   const char *w = text + 1;
   while (*w == ' ' || *w == '\t') w++;
   int wl = len - (int)(w - text);
@@ -109,9 +109,10 @@ static int directive_token(const char *text, int len, YYLTYPE *loc, pn_lexctx *c
     if ((int)strlen(directives[i].name) == wl && strncmp(directives[i].name, w, (size_t)wl) == 0)
       return directives[i].token;
   }
-  pn_diag_error(*loc, "directive '#%.*s' is not supported by penumbra", wl, w);
-  ctx->lex_errors++;
-  return LEXERROR;
+  (void)ctx;
+  (void)loc;
+  lval->str = strndup(w, (size_t)wl);   /* reported if it is ever run */
+  return BADDIRECTIVE;
 }
 
 static char *unescape(const char *text, int len, YYLTYPE *loc) {

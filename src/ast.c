@@ -98,6 +98,12 @@ pn_ast *pn_ast_number(double v, pn_loc loc) {
   return n;
 }
 
+pn_ast *pn_ast_param(const char *keyword, pn_loc loc) {
+  char *s = strdup(keyword);
+  if (!s) { perror("penumbra"); exit(3); }
+  return pn_ast_named(PN_AST_IDENT, s, NULL, NULL, loc);
+}
+
 pn_ast *pn_ast_string(pn_ast_kind kind, char *s, pn_loc loc) {
   return pn_ast_named(kind, s, NULL, NULL, loc);
 }
@@ -122,8 +128,9 @@ pn_ast *pn_ast_op(pn_ast_kind kind, int op, pn_ast *a, pn_ast *b, pn_ast *c, pn_
 static const char *const kind_names[] = {
   "list", "word", "block", "badblock", "bracket", "number", "string", "ident", "const",
   "unary", "binary", "ternary", "vector", "call", "macrocall", "member", "index", "color",
-  "colortype", "colorcomp", "array", "init", "declare", "undef", "if", "ifdef", "while", "for",
+  "colortype", "colorcomp", "array", "init", "function", "dirvalue", "declare", "undef", "if", "ifdef", "while", "for",
   "switch", "case", "break", "macro", "include", "version", "message", "default",
+  "baddirective", "condblock",
 };
 
 const char *pn_ast_kind_name(pn_ast_kind kind) { return kind_names[kind]; }

@@ -35,11 +35,13 @@ typedef enum pn_ast_kind {
   PN_AST_COLORCOMP, /* a kw b: component modifier (a may be NULL) */
   PN_AST_ARRAY,     /* array a=LIST of dimension exprs, b=initialiser LIST or NULL */
   PN_AST_INIT,      /* { a=LIST } inside an array initialiser */
+  PN_AST_FUNCTION,  /* function (a=LIST of IDENT params) { b=LIST }: a user function */
+  PN_AST_DIRVALUE,  /* ( #if … #end ): a=LIST holding the directive, whose items give a value */
   /* directives */
   PN_AST_DECLARE,   /* op=0 #declare, 1 #local: str [b=index LIST] = a */
   PN_AST_UNDEF,     /* str */
   PN_AST_IF,        /* if (a) b else c (c: LIST or IF or NULL) */
-  PN_AST_IFDEF,     /* op=0 ifdef, 1 ifndef: (a) b else c */
+  PN_AST_IFDEF,     /* op=0 ifdef, 1 ifndef (2, 3: of an array element a->a[indices]): (a) b else c */
   PN_AST_WHILE,     /* while (a) b */
   PN_AST_FOR,       /* for (str, a=LIST from,to[,step]) b */
   PN_AST_SWITCH,    /* switch (a) b=LIST of CASE, c=else LIST or NULL */
@@ -49,7 +51,9 @@ typedef enum pn_ast_kind {
   PN_AST_INCLUDE,   /* a */
   PN_AST_VERSION,   /* a */
   PN_AST_MESSAGE,   /* op=0 #debug, 1 #warning, 2 #error: a */
-  PN_AST_DEFAULT    /* { a=LIST } */
+  PN_AST_DEFAULT,   /* { a=LIST } */
+  PN_AST_BADDIRECTIVE, /* str [( a=LIST )]: a directive penumbra does not run (#fopen …) */
+  PN_AST_CONDBLOCK  /* a=#if choosing the keyword { b=LIST }: #if (C) merge #else union #end { } */
 } pn_ast_kind;
 
 /* Operators of UNARY and BINARY nodes (single characters stand for themselves). */
@@ -77,6 +81,7 @@ pn_ast *pn_ast_word(pn_kw kw, pn_loc loc);
 pn_ast *pn_ast_block(pn_kw kw, pn_ast *items, pn_loc loc);
 pn_ast *pn_ast_named(pn_ast_kind kind, char *str, pn_ast *a, pn_ast *b, pn_loc loc);
 pn_ast *pn_ast_number(double v, pn_loc loc);
+pn_ast *pn_ast_param(const char *keyword, pn_loc loc);  /* a parameter named like x, y, z */
 pn_ast *pn_ast_string(pn_ast_kind kind, char *s, pn_loc loc);
 pn_ast *pn_ast_kwnode(pn_ast_kind kind, pn_kw kw, pn_ast *a, pn_ast *b, pn_loc loc);
 pn_ast *pn_ast_op(pn_ast_kind kind, int op, pn_ast *a, pn_ast *b, pn_ast *c, pn_loc loc);

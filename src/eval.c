@@ -292,12 +292,37 @@ static void run_for(pn_cursor *c, const pn_ast *node) {
   c->frames[c->n_frames - 1].for_step = step;
 }
 
-static void run_declare(pn_eval *ev, const pn_ast *node) {
+static pn_item cond_block(pn_eval *ev, const pn_ast *node);
+
+/* #declare T = texture { … } texture { … }: the blocks that follow in the same list are
+ * layered on top, each over the ones before it, as in POV-Ray. */
+static void texture_layers(pn_cursor *c, pn_value *v) {
+  pn_frame *f = &c->frames[c->n_frames - 1];
+  pn_texture *top = v->ptr;
+  while (f->index < f->list->n) {
+    const pn_ast *next = f->list->items[f->index];
+    if (next->kind != PN_AST_BLOCK || next->kw != PN_KW_TEXTURE) break;
+    f->index++;
+    pn_texture *t = pn_eval_texture(c->ev, next, NULL);
+    t->layer = top;
+    top = t;
+  }
+  v->ptr = top;
+}
+
+static void run_declare(pn_cursor *c, const pn_ast *node) {
+  pn_eval *ev = c->ev;
   bool local = node->op == 1;
   const char *name = local ? node->a->str : node->str;
   const pn_ast *rhs = local ? node->b : node->a;
   const pn_ast *index = local ? node->c : node->b;
-  pn_value v = rhs->kind == PN_AST_BLOCK ? pn_eval_block(ev, rhs) : pn_eval_expr(ev, rhs);
+  pn_value v;
+  if (rhs->kind == PN_AST_FUNCTION) v = pn_value_ptr(PN_V_FUNCTION, (void *)rhs);
+  else if (rhs->kind == PN_AST_BLOCK && rhs->kw == PN_KW_FUNCTION)   /* function { … }: of x, y, z */
+    v = pn_value_ptr(PN_V_FUNCTION, pn_ast_op(PN_AST_FUNCTION, 0, pn_ast_list(rhs->loc), rhs->a, NULL, rhs->loc));
+  else if (rhs->kind == PN_AST_CONDBLOCK) v = pn_eval_block(ev, cond_block(ev, rhs).node);
+  else v = rhs->kind == PN_AST_BLOCK ? pn_eval_block(ev, rhs) : pn_eval_expr(ev, rhs);
+  if (v.type == PN_V_TEXTURE) texture_layers(c, &v);
   if (v.type == PN_V_NONE) pn_eval_fail(ev, rhs->loc, "this has no value to declare");
   if (!index) { pn_eval_assign(ev, name, v, local); return; }
   pn_value *arr = pn_eval_lookup(ev, name);
@@ -339,16 +364,50 @@ static void run_default(pn_eval *ev, const pn_ast *node) {
   pn_cursor_done(&c);
 }
 
+/* #ifdef (A[i]): whether the array exists and that element has a value. */
+static bool element_defined(pn_eval *ev, const pn_ast *id) {
+  pn_value *v = pn_eval_lookup(ev, id->str);
+  if (!v || v->type != PN_V_ARRAY) return false;
+  const pn_array *a = v->arr;
+  if (id->a->n != a->ndims) return false;
+  int at = 0;
+  for (int i = 0; i < id->a->n; i++) {
+    int k = (int)pn_eval_float(ev, id->a->items[i]);
+    if (k < 0 || k >= a->dims[i]) return false;
+    at = at * a->dims[i] + k;
+  }
+  return a->items[at].type != PN_V_NONE;
+}
+
+/* #if (C) merge #else union #end { … }: the branch taken names the block's keyword. */
+static pn_item cond_block(pn_eval *ev, const pn_ast *node) {
+  const pn_ast *d = node->a, *branch = NULL;
+  if (d->kind == PN_AST_IF) branch = choose_branch(ev, d);
+  else if (d->kind == PN_AST_IFDEF && d->op < 2)
+    branch = (pn_eval_lookup(ev, d->a->str) != NULL) != (d->op == 1) ? d->b : choose_branch(ev, d->c);
+  else pn_eval_fail(ev, node->loc, "'{' cannot follow this directive");
+  if (!branch || branch->n != 1 || branch->items[0]->kind != PN_AST_WORD)
+    pn_eval_fail(ev, d->loc, "before '{', this #if must give exactly one keyword");
+  pn_item it = {0};
+  it.kind = PN_ITEM_BLOCK;
+  it.kw = branch->items[0]->kw;
+  it.node = pn_ast_block(it.kw, node->b, branch->items[0]->loc);
+  it.loc = node->loc;
+  return it;
+}
+
 /* Run one directive; control flow pushes frames onto the cursor. */
 static void run_directive(pn_cursor *c, const pn_ast *node) {
   pn_eval *ev = c->ev;
   switch (node->kind) {
-  case PN_AST_DECLARE: run_declare(ev, node); break;
+  case PN_AST_DECLARE: run_declare(c, node); break;
+  case PN_AST_BADDIRECTIVE:
+    pn_eval_fail(ev, node->loc, "directive '#%s' is not supported by penumbra", node->str);
   case PN_AST_UNDEF: pn_eval_undef(ev, node->str); break;
   case PN_AST_IF: push_frame(c, F_PLAIN, choose_branch(ev, node), NULL); break;
   case PN_AST_IFDEF: {
-    bool def = pn_eval_lookup(ev, node->a->str) != NULL;
-    push_frame(c, F_PLAIN, def != (node->op == 1) ? node->b : choose_branch(ev, node->c), NULL);
+    bool def = node->op >= 2 ? element_defined(ev, node->a) : pn_eval_lookup(ev, node->a->str) != NULL;
+    push_frame(c, F_PLAIN, def != (node->op & 1) ? node->b : choose_branch(ev, node->c), NULL);
     break;
   }
   case PN_AST_WHILE:
@@ -397,6 +456,7 @@ pn_item pn_cursor_next(pn_cursor *c) {
     case PN_AST_WORD: it.kind = PN_ITEM_WORD; return it;
     case PN_AST_BLOCK: it.kind = PN_ITEM_BLOCK; return it;
     case PN_AST_BRACKET: it.kind = PN_ITEM_BRACKET; return it;
+    case PN_AST_CONDBLOCK: return cond_block(c->ev, node);
     case PN_AST_BADBLOCK: {
       const char *s = pn_eval_suggest(c->ev, node->str);
       if (s) pn_eval_fail(c->ev, node->loc, "unknown keyword '%s' (did you mean '%s'?)", node->str, s);

@@ -41,6 +41,7 @@ typedef struct pn_eval {
   jmp_buf fail;           /* longjmp target after an error */
   pn_texture *default_texture;  /* #default */
   unsigned rand_seed_count;
+  int function_depth;     /* user functions being evaluated: x, y, z … are their arguments */
 } pn_eval;
 
 /* One evaluated item of a block: what a block interpreter reads. */
@@ -112,6 +113,7 @@ const pn_ast *pn_eval_load_include(pn_eval *ev, const pn_ast *node); /* parsed f
 /* Objects (eval_object.c, eval_mesh.c). */
 pn_object *pn_eval_object(pn_eval *ev, const pn_ast *block);
 bool pn_eval_is_object_keyword(pn_kw kw);
+pn_object *pn_eval_material(pn_eval *ev, const pn_ast *block);
 void pn_eval_mesh(pn_eval *ev, pn_cursor *c, pn_object *o, bool mesh2);
 void pn_object_transform(pn_object *o, const pn_xform *t);
 pn_object *pn_object_copy(const pn_object *src);

@@ -293,8 +293,57 @@ static pn_value array_value(pn_eval *ev, const pn_ast *node) {
   return r;
 }
 
+/* The one value a list of items gives (directives run on the way): a macro body used as a
+ * value, or ( #if … #end ). */
+static pn_value single_value(pn_eval *ev, const pn_ast *list, pn_loc loc, const char *macro) {
+  pn_cursor c;
+  pn_cursor_init(&c, ev, list);
+  pn_item it = pn_cursor_next(&c);
+  pn_value r = {0};
+  if (it.kind == PN_ITEM_VALUE) r = it.val;
+  else if (it.kind == PN_ITEM_BLOCK) r = pn_eval_block(ev, it.node);
+  else if (it.kind == PN_ITEM_END && macro) pn_eval_fail(ev, loc, "macro '%s' gives no value here", macro);
+  else if (it.kind == PN_ITEM_END) pn_eval_fail(ev, loc, "this gives no value");
+  else pn_eval_unexpected(ev, &it, macro ? "a macro used as a value" : "an expression");
+  pn_item more = pn_cursor_next(&c);
+  if (more.kind != PN_ITEM_END && macro)
+    pn_eval_fail(ev, more.loc, "macro '%s' used as a value gives more than one value", macro);
+  if (more.kind != PN_ITEM_END) pn_eval_fail(ev, more.loc, "this gives more than one value");
+  pn_cursor_done(&c);
+  return r;
+}
+
+/* A call of a user function: float arguments bound to its parameters (x, y, z when it
+ * declares none), its body one float expression. */
+static pn_value function_call(pn_eval *ev, const pn_ast *call, const pn_ast *fn) {
+  static const char *const xyz[] = {"x", "y", "z"};
+  const pn_ast *params = fn->a, *args = call->a;
+  int np = params->n ? params->n : 3;
+  if (args->n != np)
+    pn_eval_fail(ev, call->loc, "function '%s' takes %d argument%s, %d given", call->str, np,
+                 np == 1 ? "" : "s", args->n);
+  if (fn->b->n != 1 || fn->b->items[0]->kind >= PN_AST_DECLARE || fn->b->items[0]->kind <= PN_AST_BRACKET)
+    pn_eval_fail(ev, fn->loc, "penumbra supports user functions whose body is one float expression");
+  if (ev->depth >= ev->opts->max_macro_depth)
+    pn_eval_fail(ev, call->loc, "function calls nested more than %d deep", ev->opts->max_macro_depth);
+  double vals[64];
+  if (np > 64) pn_eval_fail(ev, call->loc, "too many function arguments");
+  for (int i = 0; i < np; i++) vals[i] = pn_eval_float(ev, args->items[i]);
+  pn_eval_push_scope(ev);
+  ev->depth++;
+  ev->function_depth++;
+  for (int i = 0; i < np; i++)
+    pn_eval_assign(ev, params->n ? params->items[i]->str : xyz[i], pn_value_float(vals[i]), true);
+  double r = pn_eval_float(ev, fn->b->items[0]);
+  ev->function_depth--;
+  ev->depth--;
+  pn_eval_pop_scope(ev);
+  return pn_value_float(r);
+}
+
 pn_value pn_eval_macro_value(pn_eval *ev, const pn_ast *call) {
   pn_value *m = pn_eval_lookup(ev, call->str);
+  if (m && m->type == PN_V_FUNCTION) return function_call(ev, call, m->ptr);
   if (!m) {
     const char *s = pn_eval_suggest(ev, call->str);
     if (s) pn_eval_fail(ev, call->loc, "undeclared macro '%s' (did you mean '%s'?)", call->str, s);
@@ -303,18 +352,7 @@ pn_value pn_eval_macro_value(pn_eval *ev, const pn_ast *call) {
   if (m->type != PN_V_MACRO)
     pn_eval_fail(ev, call->loc, "'%s' is a %s, not a macro", call->str, pn_value_type_name(m->type));
   const pn_ast *body = pn_eval_bind_macro(ev, call);
-  pn_cursor c;
-  pn_cursor_init(&c, ev, body);
-  pn_item it = pn_cursor_next(&c);
-  pn_value r = {0};
-  if (it.kind == PN_ITEM_VALUE) r = it.val;
-  else if (it.kind == PN_ITEM_BLOCK) r = pn_eval_block(ev, it.node);
-  else if (it.kind == PN_ITEM_END) pn_eval_fail(ev, call->loc, "macro '%s' gives no value here", call->str);
-  else pn_eval_unexpected(ev, &it, "a macro used as a value");
-  pn_item more = pn_cursor_next(&c);
-  if (more.kind != PN_ITEM_END)
-    pn_eval_fail(ev, more.loc, "macro '%s' used as a value gives more than one value", call->str);
-  pn_cursor_done(&c);
+  pn_value r = single_value(ev, body, call->loc, call->str);
   pn_eval_pop_scope(ev);
   ev->depth--;
   return r;
@@ -359,6 +397,7 @@ pn_value pn_eval_expr(pn_eval *ev, const pn_ast *node) {
   case PN_AST_COLORCOMP: return color_comp(ev, node);
   case PN_AST_ARRAY: return array_value(ev, node);
   case PN_AST_BLOCK: return pn_eval_block(ev, node);
+  case PN_AST_DIRVALUE: return single_value(ev, node->a, node->loc, NULL);
   default:
     pn_eval_fail(ev, node->loc, "expected a value here");
   }

@@ -14,6 +14,11 @@
 pn_value pn_eval_const(pn_eval *ev, const pn_ast *node) {
   static const double zero4[4] = {0, 0, 0, 1};
   double v[3] = {0, 0, 0};
+  if (ev->function_depth > 0 && (node->kw == PN_KW_X || node->kw == PN_KW_Y || node->kw == PN_KW_Z ||
+                                 node->kw == PN_KW_U || node->kw == PN_KW_V || node->kw == PN_KW_T)) {
+    pn_value *arg = pn_eval_lookup(ev, pn_keyword_name(node->kw));   /* a function's argument */
+    if (arg) return *arg;
+  }
   switch (node->kw) {
   case PN_KW_PI: return pn_value_float(M_PI);
   case PN_KW_TAU: return pn_value_float(2.0 * M_PI);

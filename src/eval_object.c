@@ -126,6 +126,12 @@ static bool object_modifier(pn_eval *ev, pn_cursor *c, const pn_item *it, pn_obj
     switch (it->val.type) {
     case PN_V_TEXTURE: o->texture = pn_texture_copy(it->val.ptr); return true;
     case PN_V_INTERIOR: o->interior = it->val.ptr; return true;
+    case PN_V_MATERIAL: {
+      const pn_object *m = it->val.ptr;
+      if (m->texture) o->texture = pn_texture_copy(m->texture);
+      if (m->interior) o->interior = m->interior;
+      return true;
+    }
     default: return false;
     }
   }
@@ -155,12 +161,36 @@ static bool object_modifier(pn_eval *ev, pn_cursor *c, const pn_item *it, pn_obj
     return true;
   }
   case PN_KW_INTERIOR: o->interior = pn_eval_interior(ev, it->node, o->interior); return true;
+  case PN_KW_MATERIAL: {
+    const pn_object *m = pn_eval_material(ev, it->node);
+    if (m->texture) o->texture = m->texture;
+    if (m->interior) o->interior = m->interior;
+    return true;
+  }
   case PN_KW_CLIPPED_BY: object_list_block(ev, it->node, o, true); return true;
   case PN_KW_BOUNDED_BY: object_list_block(ev, it->node, o, false); return true;
   case PN_KW_MOTION:
     pn_eval_fail(ev, it->loc, "'motion' is not supported by penumbra yet");
   default: return false;
   }
+}
+
+/* material { texture { … } interior { … } }: kept as an object with only those two. */
+pn_object *pn_eval_material(pn_eval *ev, const pn_ast *block) {
+  pn_object *m = new_object(PN_SHAPE_UNION, block->loc);
+  pn_cursor c;
+  pn_cursor_init(&c, ev, block->a);
+  bool textured = false;
+  for (pn_item it = pn_cursor_next(&c); it.kind != PN_ITEM_END; it = pn_cursor_next(&c)) {
+    bool ok = (it.kind == PN_ITEM_BLOCK && (it.kw == PN_KW_TEXTURE || it.kw == PN_KW_INTERIOR)) ||
+              (it.kind == PN_ITEM_VALUE && (it.val.type == PN_V_TEXTURE || it.val.type == PN_V_INTERIOR ||
+                                            it.val.type == PN_V_MATERIAL));
+    pn_xform t;
+    if (pn_eval_transform_item(ev, &c, &it, &t)) { if (m->texture) pn_texture_transform(m->texture, &t); continue; }
+    if (!ok || !object_modifier(ev, &c, &it, m, &textured)) pn_eval_unexpected(ev, &it, "a material");
+  }
+  pn_cursor_done(&c);
+  return m;
 }
 
 /* ---- shapes */

@@ -248,7 +248,7 @@ static void light_word(pn_eval *ev, pn_cursor *c, const pn_item *it, pn_light *l
   case PN_KW_FADE_DISTANCE: l->fade_distance = pn_cursor_float(c, "the fade distance"); break;
   case PN_KW_FADE_POWER: l->fade_power = pn_cursor_float(c, "the fade power"); break;
   case PN_KW_SHADOWLESS: l->shadowless = pn_cursor_optional_bool(c); break;
-  case PN_KW_MEDIA_INTERACTION: l->media_interaction = pn_cursor_optional_bool(c); break;
+  case PN_KW_MEDIA_INTERACTION: l->no_media_interaction = !pn_cursor_optional_bool(c); break;
   case PN_KW_MEDIA_ATTENUATION: pn_cursor_optional_bool(c); break;  /* no media in penumbra */
   default:
     if (pn_keyword_class(it->kw) == PN_KWC_UNSUPPORTED) pn_eval_unexpected(ev, it, "a light_source");
@@ -265,7 +265,6 @@ static pn_light *eval_light(pn_eval *ev, const pn_ast *block) {
   l->falloff = 45;
   l->tightness = 10;
   l->adaptive = -1;
-  l->media_interaction = true;
   pn_cursor c;
   pn_cursor_init(&c, ev, block->a);
   pn_item first = pn_cursor_peek(&c);
@@ -352,7 +351,7 @@ static void eval_global_settings(pn_eval *ev, const pn_ast *block) {
   pn_cursor_done(&c);
 }
 
-static void eval_fog(pn_eval *ev, const pn_ast *block) {
+static pn_fog *eval_fog(pn_eval *ev, const pn_ast *block) {
   pn_fog *f = pn_arena_alloc(sizeof *f);
   f->type = 1;
   f->turb_depth = 0.5;
@@ -363,6 +362,7 @@ static void eval_fog(pn_eval *ev, const pn_ast *block) {
   pn_cursor_init(&c, ev, block->a);
   for (pn_item it = pn_cursor_next(&c); it.kind != PN_ITEM_END; it = pn_cursor_next(&c)) {
     pn_xform t;
+    if (it.kind == PN_ITEM_VALUE && it.val.type == PN_V_FOG) { *f = *(pn_fog *)it.val.ptr; continue; }
     if (it.kind == PN_ITEM_VALUE && pn_value_to_color(&it.val, f->color.c)) continue;
     if (pn_eval_transform_item(ev, &c, &it, &t)) { pn_xform_then(&f->xform, &t); continue; }
     if (it.kind != PN_ITEM_WORD) pn_eval_unexpected(ev, &it, "a fog");
@@ -382,6 +382,10 @@ static void eval_fog(pn_eval *ev, const pn_ast *block) {
   }
   pn_cursor_done(&c);
   if (f->type != 1 && f->type != 2) pn_eval_fail(ev, block->loc, "fog_type must be 1 (constant) or 2 (ground)");
+  return f;
+}
+
+static void add_fog(pn_eval *ev, pn_fog *f) {
   pn_scene *s = ev->scene;
   pn_fog **fs = pn_arena_alloc(sizeof *fs * (size_t)(s->n_fogs + 1));
   if (s->n_fogs) memcpy(fs, s->fogs, sizeof *fs * (size_t)s->n_fogs);
@@ -389,7 +393,7 @@ static void eval_fog(pn_eval *ev, const pn_ast *block) {
   s->fogs = fs;
 }
 
-static void eval_sky_sphere(pn_eval *ev, const pn_ast *block) {
+static pn_sky_sphere *eval_sky_sphere(pn_eval *ev, const pn_ast *block) {
   pn_sky_sphere *k = pn_arena_alloc(sizeof *k);
   k->emission = pn_rgb_make(1, 1, 1);
   k->loc = block->loc;
@@ -399,6 +403,10 @@ static void eval_sky_sphere(pn_eval *ev, const pn_ast *block) {
   for (pn_item it = pn_cursor_next(&c); it.kind != PN_ITEM_END; it = pn_cursor_next(&c)) {
     pn_xform t;
     pn_pigment *p = NULL;
+    if (it.kind == PN_ITEM_VALUE && it.val.type == PN_V_SKY) {
+      *k = *(pn_sky_sphere *)it.val.ptr;
+      continue;
+    }
     if (it.kind == PN_ITEM_BLOCK && it.kw == PN_KW_PIGMENT) p = pn_eval_pigment(ev, it.node, NULL);
     else if (it.kind == PN_ITEM_VALUE && it.val.type == PN_V_PIGMENT) p = pn_pigment_copy(it.val.ptr);
     if (p) {
@@ -419,7 +427,7 @@ static void eval_sky_sphere(pn_eval *ev, const pn_ast *block) {
     }
   }
   pn_cursor_done(&c);
-  ev->scene->sky_sphere = k;
+  return k;
 }
 
 static void eval_background(pn_eval *ev, const pn_ast *block) {
@@ -445,6 +453,9 @@ pn_value pn_eval_block(pn_eval *ev, const pn_ast *block) {
   case PN_KW_LIGHT_SOURCE: return pn_value_ptr(PN_V_LIGHT, eval_light(ev, block));
   case PN_KW_TRANSFORM: return pn_value_ptr(PN_V_TRANSFORM, pn_eval_transform_block(ev, block));
   case PN_KW_NORMAL: return pn_value_ptr(PN_V_NORMAL, pn_eval_normal(ev, block, NULL));
+  case PN_KW_MATERIAL: return pn_value_ptr(PN_V_MATERIAL, pn_eval_material(ev, block));
+  case PN_KW_SKY_SPHERE: return pn_value_ptr(PN_V_SKY, eval_sky_sphere(ev, block));
+  case PN_KW_FOG: return pn_value_ptr(PN_V_FOG, eval_fog(ev, block));
   case PN_KW_INTERIOR: return pn_value_ptr(PN_V_INTERIOR, pn_eval_interior(ev, block, NULL));
   case PN_KW_COLOR_MAP: case PN_KW_COLOUR_MAP: case PN_KW_PIGMENT_MAP: case PN_KW_NORMAL_MAP:
   case PN_KW_TEXTURE_MAP:
@@ -462,8 +473,8 @@ void pn_eval_statement(pn_eval *ev, const pn_item *it) {
   case PN_KW_LIGHT_SOURCE: pn_scene_add_light(ev->scene, eval_light(ev, it->node)); return;
   case PN_KW_GLOBAL_SETTINGS: eval_global_settings(ev, it->node); return;
   case PN_KW_BACKGROUND: eval_background(ev, it->node); return;
-  case PN_KW_FOG: eval_fog(ev, it->node); return;
-  case PN_KW_SKY_SPHERE: eval_sky_sphere(ev, it->node); return;
+  case PN_KW_FOG: add_fog(ev, eval_fog(ev, it->node)); return;
+  case PN_KW_SKY_SPHERE: ev->scene->sky_sphere = eval_sky_sphere(ev, it->node); return;
   case PN_KW_PIGMENT: case PN_KW_FINISH: case PN_KW_TEXTURE: case PN_KW_TRANSFORM:
     pn_eval_fail(ev, it->loc, "a %s cannot stand alone in the scene", pn_keyword_name(it->kw));
   default: {

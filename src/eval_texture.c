@@ -274,8 +274,14 @@ static int map_entry(pn_eval *ev, const pn_item *br, int kind, pn_map_entry out[
       pn_eval_fail(ev, e.loc, "expected %s in this map entry", what[kind]);
     }
   }
-  pn_item more = pn_cursor_next(&c);
-  if (more.kind != PN_ITEM_END) pn_eval_unexpected(ev, &more, "a map entry");
+  /* [v P_Ident scale 2]: transformations of the entry's pigment, normal or texture */
+  for (pn_item more = pn_cursor_next(&c); more.kind != PN_ITEM_END; more = pn_cursor_next(&c)) {
+    pn_xform t;
+    if (kind == PN_MAP_COLOR || !pn_eval_transform_item(ev, &c, &more, &t)) pn_eval_unexpected(ev, &more, "a map entry");
+    if (out[nv - 1].pigment) pn_pigment_transform(out[nv - 1].pigment, &t);
+    if (out[nv - 1].normal) normal_transform(out[nv - 1].normal, &t);
+    if (out[nv - 1].texture) pn_texture_transform(out[nv - 1].texture, &t);
+  }
   pn_cursor_done(&c);
   return nv;
 }

@@ -264,7 +264,7 @@ typedef struct pn_light {
   double fade_distance;  /* 0: no fading */
   double fade_power;     /* 0: no fading */
   bool shadowless;
-  bool media_interaction;  /* default on */
+  bool no_media_interaction;  /* media_interaction off (penumbra has no media) */
   pn_object *looks_like;   /* an object drawn at the light, or NULL */
   pn_loc loc;
 } pn_light;

@@ -283,7 +283,7 @@ static void light(FILE *f, const pn_light *l) {
   }
   if (l->fade_distance) { fl(f, "fade_distance", l->fade_distance); fl(f, "fade_power", l->fade_power); }
   if (l->shadowless) fputs(" shadowless", f);
-  if (!l->media_interaction) fputs(" media_interaction off", f);
+  if (l->no_media_interaction) fputs(" media_interaction off", f);
   fputc('\n', f);
   if (l->looks_like) object(f, l->looks_like, 1);
 }
