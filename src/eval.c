@@ -607,8 +607,17 @@ const pn_ast *pn_eval_load_include(pn_eval *ev, const pn_ast *node) {
 
 /* ---- the scene */
 
+/* `penumbra` (its version number), then the command line's Declare=NAME=VALUE. */
 static void predefine(pn_eval *ev) {
   pn_eval_assign(ev, "penumbra", pn_value_float(0.1), false);
+  for (int i = 0; i < ev->opts->n_defines; i++) {
+    const char *d = ev->opts->defines[i], *eq = strchr(d, '=');
+    char *name = pn_arena_strndup(d, (size_t)(eq - d));
+    const char *v = eq + 1;
+    size_t n = strlen(v);
+    if (n >= 2 && v[0] == '"') pn_eval_assign(ev, name, pn_value_string(pn_arena_strndup(v + 1, n - 2)), false);
+    else pn_eval_assign(ev, name, pn_value_float(strtod(v, NULL)), false);
+  }
 }
 
 /* Read and parse the scene file; NULL after reporting the problem. */

@@ -19,6 +19,8 @@ typedef struct pn_eval_opts {
   long max_loop_iterations;          /* per #while / #for; default 10,000,000 */
   int max_macro_depth;               /* nested macro calls and includes; default 500 */
   bool dump_ast;                     /* print each parsed file's tree to stdout */
+  const char *const *defines;        /* "NAME=VALUE" (number or quoted string), declared first */
+  int n_defines;
 } pn_eval_opts;
 
 /* Evaluate a scene file into scene. Returns 0, or 2 after reporting diagnostics. */

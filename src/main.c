@@ -69,6 +69,8 @@ int main(int argc, char **argv) {
   eo.max_loop_iterations = opt.max_loop_iterations;
   eo.max_macro_depth = opt.max_macro_depth;
   eo.dump_ast = opt.dump_ast;
+  eo.defines = (const char *const *)opt.defines;
+  eo.n_defines = opt.n_defines;
 
   if (opt.parse_only && !opt.dump_scene) {
     int rc = pn_eval_parse_only(opt.input, opt.dump_ast);

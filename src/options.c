@@ -20,7 +20,7 @@
 typedef enum pn_key {
   K_INPUT, K_OUTPUT, K_WIDTH, K_HEIGHT, K_FORMAT, K_FILETYPE, K_BITS, K_EXR_FLOAT, K_THREADS,
   K_LIBPATH, K_QUIET, K_VERBOSE, K_DISPLAY, K_HELP, K_VERSION, K_PARSE_ONLY, K_DUMP_AST,
-  K_DUMP_SCENE, K_MAX_LOOP, K_MAX_DEPTH
+  K_DUMP_SCENE, K_MAX_LOOP, K_MAX_DEPTH, K_DEFINE
 } pn_key;
 
 /* Parsing state shared by argv and the INI files it names. */
@@ -140,6 +140,27 @@ static int set_number(parse_ctx *c, int *slot, const char *what, long lo, long h
   return 0;
 }
 
+/* Declare=NAME=VALUE: NAME an identifier, VALUE a number or a "quoted string". */
+static int add_define(parse_ctx *c, const char *val, const char *where) {
+  const char *eq = strchr(val, '=');
+  bool ident = eq && eq > val && (isalpha((unsigned char)val[0]) || val[0] == '_');
+  for (const char *p = val; ident && p < eq; p++) ident = isalnum((unsigned char)*p) || *p == '_';
+  if (!ident) return fail(c, "'%s' in '%s' is not NAME=VALUE with NAME an identifier", val, where);
+  const char *v = eq + 1;
+  size_t n = strlen(v);
+  char *end = NULL;
+  bool quoted = n >= 2 && v[0] == '"' && v[n - 1] == '"';
+  if (!quoted && (n == 0 || (strtod(v, &end), *end != '\0')))
+    return fail(c, "the value in '%s' must be a number or a \"quoted string\"", where);
+  char **d = realloc(c->opt->defines, sizeof *d * (size_t)(c->opt->n_defines + 1));
+  if (!d) return fail(c, "out of memory");
+  c->opt->defines = d;
+  d[c->opt->n_defines] = strdup(val);
+  if (!d[c->opt->n_defines]) return fail(c, "out of memory");
+  c->opt->n_defines++;
+  return 0;
+}
+
 /* Apply one option. val is the option's value (NULL for a plain flag, which means "on");
  * where is the text to quote in an error message. */
 static int apply(parse_ctx *c, pn_key k, const char *val, const char *where) {
@@ -171,6 +192,7 @@ static int apply(parse_ctx *c, pn_key k, const char *val, const char *where) {
   case K_MAX_LOOP:
     return set_number(c, &o->max_loop_iterations, "loop limit", 1, 2000000000, val, where);
   case K_MAX_DEPTH: return set_number(c, &o->max_macro_depth, "nesting limit", 1, 100000, val, where);
+  case K_DEFINE: return add_define(c, val, where);
   case K_VERBOSE:
   case K_DISPLAY:
     if (val && !parse_bool(val, &b))
@@ -245,7 +267,7 @@ static const gnu_option gnu_options[] = {
   {"help", 'h', K_HELP, false},          {"version", 0, K_VERSION, false},
   {"parse-only", 0, K_PARSE_ONLY, false}, {"dump-ast", 0, K_DUMP_AST, false},
   {"dump-scene", 0, K_DUMP_SCENE, false}, {"max-loop-iterations", 0, K_MAX_LOOP, true},
-  {"max-macro-depth", 0, K_MAX_DEPTH, true},
+  {"max-macro-depth", 0, K_MAX_DEPTH, true}, {"define", 0, K_DEFINE, true},
   {NULL, '?', K_HELP, false},
 };
 #define N_GNU (sizeof gnu_options / sizeof gnu_options[0])
@@ -322,6 +344,7 @@ static bool is_ini_name(const char *s) {
 /* A name that is neither an option nor a switch: an INI file or the scene. */
 static int bare_name(parse_ctx *c, const char *arg) {
   if (is_ini_name(arg)) return read_ini(c, arg);
+  if (strncasecmp(arg, "Declare=", 8) == 0) return apply(c, K_DEFINE, arg + 8, arg);
   if (c->bare_scene)
     return fail(c, "more than one scene file given: '%s' and '%s'", c->opt->input, arg);
   c->bare_scene = true;
@@ -337,7 +360,7 @@ static const ini_key ini_keys[] = {
   {"Input_File_Name", K_INPUT}, {"Output_File_Name", K_OUTPUT}, {"Width", K_WIDTH},
   {"Height", K_HEIGHT},         {"Output_File_Type", K_FILETYPE}, {"Bits_Per_Color", K_BITS},
   {"Library_Path", K_LIBPATH},  {"Work_Threads", K_THREADS},     {"Verbose", K_VERBOSE},
-  {"Display", K_DISPLAY},
+  {"Display", K_DISPLAY},        {"Declare", K_DEFINE},
 };
 
 static char *trim(char *s) {
@@ -491,6 +514,10 @@ void pn_options_free(pn_options *opt) {
   free(opt->output);
   for (int i = 0; i < opt->n_include_paths; i++) free(opt->include_paths[i]);
   free(opt->include_paths);
+  for (int i = 0; i < opt->n_defines; i++) free(opt->defines[i]);
+  free(opt->defines);
+  opt->defines = NULL;
+  opt->n_defines = 0;
   opt->input = opt->output = NULL;
   opt->include_paths = NULL;
   opt->n_include_paths = 0;
@@ -590,6 +617,8 @@ void pn_options_usage(FILE *out) {
     "      --max-loop-iterations N  stop a #while/#for after N rounds with an error\n"
     "                             (default 10000000)\n"
     "      --max-macro-depth N    limit nested macro calls and includes (default 500)\n"
+    "      --define NAME=VALUE    declare NAME (a number or a \"quoted string\")\n"
+    "  Declare=NAME=VALUE         before the scene is read (also an INI key)\n"
     "\n"
     "Rendering:\n"
     "  -j, --threads N, +WTN      worker threads, 0..1024 (default 0: one per CPU)\n"

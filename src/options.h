@@ -29,6 +29,8 @@ typedef struct pn_options {
   bool dump_scene;       /* --dump-scene: print the evaluated scene entities */
   int max_loop_iterations; /* --max-loop-iterations: per #while/#for (default 10,000,000) */
   int max_macro_depth;   /* --max-macro-depth: nested macro calls and includes (default 500) */
+  char **defines;        /* Declare=NAME=VALUE / --define NAME=VALUE, in order ("NAME=VALUE") */
+  int n_defines;
 } pn_options;
 
 void pn_options_init(pn_options *opt);

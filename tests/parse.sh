@@ -1,12 +1,15 @@
 #!/bin/sh
 # parse.sh — data-driven front-end cases in tests/parse/: NAME.pov with NAME.out (the exact
 # messages the scene prints with #debug, exit status 0) or NAME.err (the exact diagnostics,
-# caret lines included, exit status 2). Scenes are evaluated with --dump-scene (no render).
+# caret lines included, exit status 2); NAME.args, when present, holds extra command-line
+# arguments. Scenes are evaluated with --dump-scene (no render).
 . "$top_srcdir/tests/lib.sh"
 cd "$top_srcdir/tests/parse"
 for pov in *.pov; do
   name=${pov%.pov}
-  "$PENUMBRA" --dump-scene "$pov" > "$scratch/$name.dump" 2> "$scratch/$name.stderr"
+  set --
+  [ -f "$name.args" ] && eval "set -- $(cat "$name.args")"
+  "$PENUMBRA" --dump-scene "$pov" "$@" > "$scratch/$name.dump" 2> "$scratch/$name.stderr"
   rc=$?
   if [ -f "$name.err" ]; then
     if [ "$rc" -eq 2 ] && cmp -s "$name.err" "$scratch/$name.stderr"; then ok "$name: expected diagnostic"
