@@ -35,7 +35,7 @@ GEOM = \
 SHADING = \
 	src/texture.c src/texture.h src/shade.c src/shade.h \
 	src/noise.c src/noise.h src/noise_perm.inc src/pattern.c src/pattern.h \
-	src/normal.c src/normal.h
+	src/normal.c src/normal.h src/crosscheck.c src/crosscheck.h
 
 # --- sampling and the render loop (issue 6)
 SAMPLING = \

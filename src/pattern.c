@@ -44,8 +44,9 @@ static int checker(pn_vec3 p) {
   return fmod(fabs(s), 2.0) >= 1.0;
 }
 
-/* Hexagons of unit side in the x-z plane, flat sides facing ±z, one centred on the origin;
- * three colours so that no two neighbours share one (the origin's is 0). */
+/* Hexagons of unit side in the x-z plane, corners on ±x, flat sides facing ±z, one centred on
+ * the origin; three colours so that no two neighbours share one, as POV-Ray: the origin's
+ * is 0, the one at +z 1, the one at -z 2. */
 static int hexagon(pn_vec3 p) {
   const double s3 = sqrt(3.0);
   /* axial coordinates of the hexagon holding (x, z) (pointy along x, columns 1.5 apart) */
@@ -56,25 +57,23 @@ static int hexagon(pn_vec3 p) {
   double dx = fabs(rx - cx), dy = fabs(ry - cy), dz = fabs(rz - cz);
   if (dx > dy && dx > dz) rx = -ry - rz;
   else if (dy > dz) ry = -rx - rz;
-  long k = (long)(rx - ry);
+  long k = (long)(ry - rx);
   k %= 3;
   if (k < 0) k += 3;
   return (int)k;
 }
 
-/* POV-Ray's brick: rows of brick_size.y, bricks brick_size.x long, alternate rows (and
- * layers along z) offset by half a brick; mortar of the given width around each brick.
- * 0 = mortar, 1 = brick. */
+/* POV-Ray's brick: rows brick_size.y high, bricks brick_size.x long, odd rows offset by half
+ * a brick (in x and z); the mortar takes the last `mortar` of each period along each axis
+ * (measured against POV-Ray 3.7). 0 = mortar, 1 = brick. */
 static int brick(pn_vec3 p, const pn_pattern_mods *m) {
   double bx = m->vector.x, by = m->vector.y, bz = m->vector.z, mortar = m->value[0];
   if (!(bx > 0) || !(by > 0) || !(bz > 0)) return 1;
-  double x = p.x, y = p.y, z = p.z;
-  double row = floor(y / by), layer = floor(z / bz);
+  double x = p.x, y = p.y + PN_CHECKER_OFFSET, z = p.z;
+  double row = floor(y / by);
   if (fmod(fabs(row), 2.0) >= 1.0) { x += bx * 0.5; z += bz * 0.5; }
-  if (fmod(fabs(layer), 2.0) >= 1.0) x += bx * 0.5;
-  double fx = x - bx * floor(x / bx), fy = y - by * floor(y / by), fz = z - bz * floor(z / bz);
-  double h = mortar * 0.5;
-  bool in_mortar = fx < h || fx > bx - h || fy < h || fy > by - h || fz < h || fz > bz - h;
+  double fx = x - bx * floor(x / bx), fy = y - by * row, fz = z - bz * floor(z / bz);
+  bool in_mortar = fx >= bx - mortar || fy >= by - mortar || fz >= bz - mortar;
   return in_mortar ? 0 : 1;
 }
 
@@ -82,15 +81,15 @@ static int brick(pn_vec3 p, const pn_pattern_mods *m) {
 
 static double frac(double v) { return v - floor(v); }
 
+/* The vector's length does not matter (POV-Ray normalises it). */
 static double gradient(pn_vec3 p, const pn_pattern_mods *m) {
-  return pn_v3_dot(p, m->vector);
+  return pn_v3_dot(p, pn_v3_norm(m->vector));
 }
 
-/* The angle about y, 0..1, starting at -z?: POV-Ray's radial runs counter-clockwise seen
- * from +y, beginning on the +x axis. */
+/* The angle about y, 0..1, as POV-Ray 3.7's radial (measured): 0 on +x, 0.25 on -z, 0.5 on
+ * -x, 0.75 on +z. */
 static double radial(pn_vec3 p) {
-  double a = atan2(p.z, p.x) / TWO_PI;
-  return a < 0.0 ? a + 1.0 : a;
+  return frac(-atan2(p.z, p.x) / TWO_PI);
 }
 
 static double leopard(pn_vec3 p) {

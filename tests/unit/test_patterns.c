@@ -32,9 +32,14 @@ static void test_regular(void) {
   CHECK_NEAR(eval(PN_PATTERN_ONION, pn_v3(0, 1.25, 0)), 0.25, 1e-12);
   double s = (sin(1.0) + sin(2.0) + sin(0.5)) / 3.0;
   CHECK_NEAR(eval(PN_PATTERN_LEOPARD, pn_v3(1, 2, 0.5)), s * s, TOL);
-  CHECK_NEAR(eval(PN_PATTERN_RADIAL, pn_v3(1, 0, 0)), 0.0, TOL);
-  CHECK_NEAR(eval(PN_PATTERN_RADIAL, pn_v3(0, 0, 1)), 0.25, TOL);
+  CHECK_NEAR(eval(PN_PATTERN_RADIAL, pn_v3(1, 0, 1e-12)), 1.0, 1e-9);
+  CHECK_NEAR(eval(PN_PATTERN_RADIAL, pn_v3(0, 0, 1)), 0.75, TOL);
+  CHECK_NEAR(eval(PN_PATTERN_RADIAL, pn_v3(0, 0, -1)), 0.25, TOL);
   CHECK_NEAR(eval(PN_PATTERN_RADIAL, pn_v3(-1, 5, 0)), 0.5, TOL);
+  pn_pattern_mods gm;
+  pn_pattern_mods_default(PN_PATTERN_GRADIENT, &gm);
+  gm.vector = pn_v3(2, 2, 0);   /* normalised */
+  CHECK_NEAR(pn_pattern_eval(PN_PATTERN_GRADIENT, &gm, pn_v3(0.5, 0, 0)), 0.5 / sqrt(2.0), TOL);
   /* marble without turbulence: x through a triangle wave */
   CHECK_NEAR(eval(PN_PATTERN_MARBLE, pn_v3(0.25, 0, 0)), 0.5, TOL);
   CHECK_NEAR(eval(PN_PATTERN_MARBLE, pn_v3(0.75, 0, 0)), 0.5, TOL);
@@ -45,19 +50,21 @@ static void test_regular(void) {
 }
 
 static void test_blocks(void) {
-  /* hexagon: the origin's hexagon is 0, its neighbours 1 and 2, never the same side by side */
+  /* hexagon (measured against POV-Ray): the origin's hexagon is 0, +z's 1, -z's 2 */
   CHECK_NEAR(eval(PN_PATTERN_HEXAGON, pn_v3(0, 0, 0)), 0, TOL);
-  CHECK_NEAR(eval(PN_PATTERN_HEXAGON, pn_v3(0.3, 0, 0.2)), 0, TOL);
-  double a = eval(PN_PATTERN_HEXAGON, pn_v3(1.5, 0, 0.866)),
-         b = eval(PN_PATTERN_HEXAGON, pn_v3(0, 0, 1.732));
-  CHECK(a != 0 && b != 0 && a != b);
+  CHECK_NEAR(eval(PN_PATTERN_HEXAGON, pn_v3(0.9, 0, 0.05)), 0, TOL);
+  CHECK_NEAR(eval(PN_PATTERN_HEXAGON, pn_v3(0, 0, 1.732)), 1, TOL);
+  CHECK_NEAR(eval(PN_PATTERN_HEXAGON, pn_v3(0, 0, -1.732)), 2, TOL);
+  CHECK_NEAR(eval(PN_PATTERN_HEXAGON, pn_v3(1.5, 0, 0.866)), 2, TOL);
+  CHECK_NEAR(eval(PN_PATTERN_HEXAGON, pn_v3(1.5, 0, -0.866)), 1, TOL);
   CHECK_NEAR(eval(PN_PATTERN_HEXAGON, pn_v3(0, 0, 3 * 1.7320508)), 0, TOL);
-  /* brick: mortar at the origin's corner, brick inside; odd rows offset by half a brick */
-  CHECK_NEAR(eval(PN_PATTERN_BRICK, pn_v3(0.1, 0.1, 0.1)), 0, TOL);
-  CHECK_NEAR(eval(PN_PATTERN_BRICK, pn_v3(4, 1.5, 2)), 1, TOL);
-  CHECK_NEAR(eval(PN_PATTERN_BRICK, pn_v3(8.0, 1.5, 2)), 0, TOL);
-  CHECK_NEAR(eval(PN_PATTERN_BRICK, pn_v3(8.0, 4.5, 2)), 1, TOL);   /* row 1: shifted */
-  CHECK_NEAR(eval(PN_PATTERN_BRICK, pn_v3(4.0, 4.5, 2)), 0, TOL);
+  /* brick (measured against POV-Ray): mortar is the last 0.5 of each 8 x 3 period, odd rows
+   * offset by half a brick */
+  CHECK_NEAR(eval(PN_PATTERN_BRICK, pn_v3(0.1, 0.1, 0.25)), 1, TOL);
+  CHECK_NEAR(eval(PN_PATTERN_BRICK, pn_v3(7.75, 1.5, 0.25)), 0, TOL);
+  CHECK_NEAR(eval(PN_PATTERN_BRICK, pn_v3(4, 2.75, 0.25)), 0, TOL);
+  CHECK_NEAR(eval(PN_PATTERN_BRICK, pn_v3(7.75, 4.5, 0.25)), 1, TOL);   /* row 1: shifted */
+  CHECK_NEAR(eval(PN_PATTERN_BRICK, pn_v3(3.75, 4.5, 0.25)), 0, TOL);
   CHECK(pn_pattern_block_count(PN_PATTERN_HEXAGON) == 3);
   CHECK(pn_pattern_block_count(PN_PATTERN_BRICK) == 2);
   CHECK(pn_pattern_block_count(PN_PATTERN_BOZO) == 0);
