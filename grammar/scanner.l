@@ -9,6 +9,9 @@
 #include "grammar/parser.h"
 #define YYSTYPE PN_YYSTYPE
 #define YYLTYPE PN_YYLTYPE
+/* The parser reads tokens through pn_yylex (parse.c), which rewrites one idiom. */
+#define YY_DECL int pn_scan_token(YYSTYPE *yylval_param, YYLTYPE *yylloc_param, void *yyscanner)
+int pn_scan_token(YYSTYPE *yylval_param, YYLTYPE *yylloc_param, void *yyscanner);
 
 #define YY_USER_ACTION \
   yylloc->src = yyextra->src; yylloc->begin = yyextra->offset; \

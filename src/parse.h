@@ -14,6 +14,7 @@ typedef struct pn_lexctx {
   int comment_depth;     /* nesting of block comments */
   int comment_start;     /* offset of the outermost open comment */
   int lex_errors;        /* errors the scanner reported itself */
+  struct pn_tokq *queue; /* tokens read ahead by the idiom rewrite (parse.c) */
   pn_ast *root;          /* result */
 } pn_lexctx;
 

@@ -14,3 +14,5 @@
 #ifndef (A[2]) #debug "A[2] undefined\n" #end
 #debug concat(vstr(3, V, ",", 0, 0), " ", str(K, 0, 0), "\n")
 object { O texture { T } }
+// the form shapes.inc uses: the brace inside the #if
+#if (UseMerge) merge { #else union { #end sphere { 0, 1 } sphere { y, 1 } }
