@@ -101,3 +101,27 @@ EXTRA_DIST = grammar/parser.y grammar/scanner.l $(SCRIPT_TESTS) tests/lib.sh tes
 demo: src/penumbra
 	src/penumbra $(srcdir)/scenes/demo.pov +W640 +H480 -o demo.png
 .PHONY: demo
+
+# `make crosscheck`: every scene in scenes/ and tests/scenes/ plus the POV-Ray 3.7 sample
+# scenes listed in scripts/crosscheck-samples (Debian's povray-examples), rendered with
+# penumbra and POV-Ray and compared; HTML report in crosscheck-report/index.html.
+# Thresholds: 35 dB, noise-based scenes (shade_noise, shade_normals) 12 dB.
+CROSSCHECK_SCENES = $(srcdir)/scenes/*.pov $(srcdir)/tests/scenes/*.pov
+crosscheck: src/penumbra src/penumbra-compare
+	PENUMBRA=$(abs_builddir)/src/penumbra PENUMBRA_COMPARE=$(abs_builddir)/src/penumbra-compare \
+	  $(SHELL) $(srcdir)/scripts/crosscheck -o crosscheck-report \
+	  $$(for s in $(CROSSCHECK_SCENES); do \
+	       case $$s in *shade_noise.pov|*shade_normals.pov) echo "$$s:12" ;; *) echo "$$s" ;; esac; done) \
+	  $$(sed -n 's/^\([^#].*\.pov\)$$/\1/p' $(srcdir)/scripts/crosscheck-samples | \
+	       while read s; do [ -f "$$s" ] && echo "$$s"; done)
+.PHONY: crosscheck
+
+# --- `make bench` (issue 4): penumbra's BVH against Embree 3 when configure found it
+EXTRA_PROGRAMS = bench/penumbra-bench
+bench_penumbra_bench_SOURCES = bench/bench.c
+bench_penumbra_bench_CFLAGS = $(AM_CFLAGS) $(EMBREE_CFLAGS)
+bench_penumbra_bench_LDADD = $(LDADD) $(EMBREE_LIBS)
+CLEANFILES += bench/penumbra-bench
+bench: bench/penumbra-bench
+	bench/penumbra-bench
+.PHONY: bench
