@@ -70,7 +70,7 @@ grammar/libpenumbra_a-scanner.$(OBJEXT): CFLAGS += -Wno-unused-function -Wno-sig
 # unit tests, by area (each area adds its own programs to its line)
 FRONT_TESTS = tests/unit/test_options
 CORE_TESTS = tests/unit/test_math
-GEOM_TESTS = tests/unit/test_render
+GEOM_TESTS = tests/unit/test_render tests/unit/test_shapes tests/unit/test_bvh
 SHADING_TESTS = tests/unit/test_shading tests/unit/test_patterns
 SAMPLING_TESTS = tests/unit/test_sampler
 IMAGE_TESTS = tests/unit/test_image
@@ -81,6 +81,8 @@ tests_unit_test_image_SOURCES = tests/unit/test_image.c tests/unit/check.h
 tests_unit_test_options_SOURCES = tests/unit/test_options.c tests/unit/check.h
 tests_unit_test_sampler_SOURCES = tests/unit/test_sampler.c tests/unit/check.h
 tests_unit_test_render_SOURCES = tests/unit/test_render.c tests/unit/check.h
+tests_unit_test_shapes_SOURCES = tests/unit/test_shapes.c tests/unit/check.h
+tests_unit_test_bvh_SOURCES = tests/unit/test_bvh.c tests/unit/check.h
 tests_unit_test_shading_SOURCES = tests/unit/test_shading.c tests/unit/check.h
 tests_unit_test_patterns_SOURCES = tests/unit/test_patterns.c tests/unit/check.h
 

@@ -15,6 +15,10 @@
 #define STACK_SIZE 256       /* >= 3 * depth + 1 */
 #define ROBUST_FAR 1.0000005f  /* slab exits grow by a few float ulps (Ize 2013) */
 
+/* min and max as single instructions (fminf/fmaxf are library calls for their NaN rules) */
+static inline float minf(float a, float b) { return a < b ? a : b; }
+static inline float maxf(float a, float b) { return a > b ? a : b; }
+
 /* ---- building */
 
 typedef struct rec {          /* a primitive while building */
@@ -55,22 +59,12 @@ static void bin_clear(bin *b) {
 static void bin_add_rec(bin *b, const rec *r) {
   for (int a = 0; a < 3; a++) {
     float c = r->lo[a] + r->hi[a];
-    b->lo[a] = fminf(b->lo[a], r->lo[a]);
-    b->hi[a] = fmaxf(b->hi[a], r->hi[a]);
-    b->clo[a] = fminf(b->clo[a], c);
-    b->chi[a] = fmaxf(b->chi[a], c);
+    b->lo[a] = minf(b->lo[a], r->lo[a]);
+    b->hi[a] = maxf(b->hi[a], r->hi[a]);
+    b->clo[a] = minf(b->clo[a], c);
+    b->chi[a] = maxf(b->chi[a], c);
   }
   b->n++;
-}
-
-static void bin_merge(bin *b, const bin *o) {
-  for (int a = 0; a < 3; a++) {
-    b->lo[a] = fminf(b->lo[a], o->lo[a]);
-    b->hi[a] = fmaxf(b->hi[a], o->hi[a]);
-    b->clo[a] = fminf(b->clo[a], o->clo[a]);
-    b->chi[a] = fmaxf(b->chi[a], o->chi[a]);
-  }
-  b->n += o->n;
 }
 
 static float half_area(const float lo[3], const float hi[3]) {
@@ -96,47 +90,66 @@ static void range_bounds(const builder *bd, range *g, size_t first, size_t count
   range_from_bin(g, first, &b);
 }
 
-static int bin_of(float c, float cmin, float scale) {
+static int bin_of(float c, float cmin, float scale, int nb) {
   int k = (int)((c - cmin) * scale);
-  return k < 0 ? 0 : k >= N_BINS ? N_BINS - 1 : k;
+  return k < 0 ? 0 : k >= nb ? nb - 1 : k;
 }
 
-/* The best SAH split of g: axis and first bin of the right side, with its cost; false when
- * no axis has any centroid extent. */
-static bool best_split(const builder *bd, const range *g, int *axis, int *split, float *cost,
-                       bin left_out[3][N_BINS], bin right_out[3][N_BINS]) {
-  bin bins[3][N_BINS];
+/* The best SAH split of g: axis, first bin of the right side, the bin scale, and its cost
+ * (sum of area x count over both sides); false when no axis has any centroid extent. */
+static bool best_split(const builder *bd, const range *g, int *axis, int *split, float *scale_out,
+                       float *cost) {
+  int nb = g->count < N_BINS ? (int)g->count : N_BINS;
+  float blo[3][N_BINS][3], bhi[3][N_BINS][3];
+  uint32_t bn[3][N_BINS];
   float scale[3];
+  /* only along the widest centroid extent: a third of the work, nearly the same trees */
+  int wide = 0;
+  for (int a = 1; a < 3; a++)
+    if (g->chi[a] - g->clo[a] > g->chi[wide] - g->clo[wide]) wide = a;
   for (int a = 0; a < 3; a++) {
     float ext = g->chi[a] - g->clo[a];
-    scale[a] = ext > 0.0f ? (float)N_BINS * (1.0f - 1e-6f) / ext : 0.0f;
-    for (int k = 0; k < N_BINS; k++) bin_clear(&bins[a][k]);
+    scale[a] = ext > 0.0f && a == wide ? (float)nb * (1.0f - 1e-6f) / ext : 0.0f;
+    for (int k = 0; k < nb; k++) {
+      bn[a][k] = 0;
+      for (int c = 0; c < 3; c++) { blo[a][k][c] = INFINITY; bhi[a][k][c] = -INFINITY; }
+    }
   }
   for (size_t i = 0; i < g->count; i++) {
     const rec *r = &bd->r[g->first + i];
     for (int a = 0; a < 3; a++) {
       if (scale[a] == 0.0f) continue;
-      bin_add_rec(&bins[a][bin_of(r->lo[a] + r->hi[a], g->clo[a], scale[a])], r);
+      int k = bin_of(r->lo[a] + r->hi[a], g->clo[a], scale[a], nb);
+      bn[a][k]++;
+      for (int c = 0; c < 3; c++) {
+        blo[a][k][c] = minf(blo[a][k][c], r->lo[c]);
+        bhi[a][k][c] = maxf(bhi[a][k][c], r->hi[c]);
+      }
     }
   }
   bool found = false;
   *cost = INFINITY;
   for (int a = 0; a < 3; a++) {
     if (scale[a] == 0.0f) continue;
-    bin acc;   /* sweep: left_out[a][k] = bins 0..k-1, right_out[a][k] = bins k..N-1 */
-    bin_clear(&acc);
-    for (int k = N_BINS - 1; k >= 1; k--) {
-      bin_merge(&acc, &bins[a][k]);
-      right_out[a][k] = acc;
+    float rc[N_BINS], lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY,
+                                                                        -INFINITY};
+    uint32_t n = 0;
+    for (int k = nb - 1; k >= 1; k--) {   /* right sides: bins k..nb-1 */
+      n += bn[a][k];
+      for (int c = 0; c < 3; c++) { lo[c] = minf(lo[c], blo[a][k][c]); hi[c] = maxf(hi[c], bhi[a][k][c]); }
+      rc[k] = n ? half_area(lo, hi) * (float)n : -1.0f;
     }
-    bin_clear(&acc);
-    for (int k = 1; k < N_BINS; k++) {
-      bin_merge(&acc, &bins[a][k - 1]);
-      left_out[a][k] = acc;
-      const bin *R = &right_out[a][k];
-      if (acc.n == 0 || R->n == 0) continue;
-      float c = half_area(acc.lo, acc.hi) * (float)acc.n + half_area(R->lo, R->hi) * (float)R->n;
-      if (c < *cost) { *cost = c; *axis = a; *split = k; found = true; }
+    for (int c = 0; c < 3; c++) { lo[c] = INFINITY; hi[c] = -INFINITY; }
+    n = 0;
+    for (int k = 1; k < nb; k++) {       /* left sides: bins 0..k-1 */
+      n += bn[a][k - 1];
+      for (int c = 0; c < 3; c++) {
+        lo[c] = minf(lo[c], blo[a][k - 1][c]);
+        hi[c] = maxf(hi[c], bhi[a][k - 1][c]);
+      }
+      if (n == 0 || rc[k] < 0.0f) continue;
+      float c = half_area(lo, hi) * (float)n + rc[k];
+      if (c < *cost) { *cost = c; *axis = a; *split = k; *scale_out = scale[a]; found = true; }
     }
   }
   return found;
@@ -155,30 +168,36 @@ static uint32_t new_leaf(builder *bd, const range *g) {
 static uint32_t build_rec(builder *bd, const range *g, int depth) {
   if (g->count <= 1) return new_leaf(bd, g);
   int axis = 0, split = 0;
-  float cost = INFINITY;
-  static const float trav = 1.0f;   /* cost of a node visit, in triangle tests */
-  bin L[3][N_BINS], R[3][N_BINS];
-  bool ok = depth < MAX_SAH_DEPTH && best_split(bd, g, &axis, &split, &cost, L, R);
+  float cost = INFINITY, scale = 0.0f;
+  static const float trav = 2.0f;   /* cost of a node visit, in triangle tests */
+  bool ok = depth < MAX_SAH_DEPTH && best_split(bd, g, &axis, &split, &scale, &cost);
   float area = half_area(g->lo, g->hi);
   if (g->count <= (size_t)bd->max_leaf &&
       (!ok || area <= 0.0f || (float)g->count <= trav + cost / area))
     return new_leaf(bd, g);
   range lg, rg;
   size_t nl = 0;
-  if (ok) {
-    float ext = g->chi[axis] - g->clo[axis];
-    float scale = (float)N_BINS * (1.0f - 1e-6f) / ext;
+  if (ok) {   /* partition, gathering both sides' bounds on the way */
+    int nb = g->count < N_BINS ? (int)g->count : N_BINS;
+    bin L, R;
+    bin_clear(&L);
+    bin_clear(&R);
     size_t i = g->first, j = g->first + g->count;
     while (i < j) {
-      const rec *r = &bd->r[i];
-      if (bin_of(r->lo[axis] + r->hi[axis], g->clo[axis], scale) < split) { i++; continue; }
+      rec *r = &bd->r[i];
+      if (bin_of(r->lo[axis] + r->hi[axis], g->clo[axis], scale, nb) < split) {
+        bin_add_rec(&L, r);
+        i++;
+        continue;
+      }
+      bin_add_rec(&R, r);
       rec t = bd->r[--j];
-      bd->r[j] = bd->r[i];
-      bd->r[i] = t;
+      bd->r[j] = *r;
+      *r = t;
     }
     nl = i - g->first;
-    range_from_bin(&lg, g->first, &L[axis][split]);
-    range_from_bin(&rg, i, &R[axis][split]);
+    range_from_bin(&lg, g->first, &L);
+    range_from_bin(&rg, i, &R);
   }
   if (nl == 0 || nl == g->count) {   /* no usable split: halves, in record order */
     nl = g->count / 2;
