@@ -6,6 +6,7 @@
 #include "arena.h"
 #include "ast.h"
 #include "config.h"
+#include "crosscheck.h"
 #include "diag.h"
 #include "eval.h"
 #include "image.h"
@@ -72,6 +73,12 @@ int main(int argc, char **argv) {
   eo.defines = (const char *const *)opt.defines;
   eo.n_defines = opt.n_defines;
 
+  if (opt.crosscheck) {
+    int rc = pn_crosscheck(opt.input, opt.width, opt.height, (const char *const *)opt.include_paths,
+                           opt.n_include_paths, argv[0], stdout);
+    cleanup(&opt, NULL);
+    return rc;
+  }
   if (opt.parse_only && !opt.dump_scene) {
     int rc = pn_eval_parse_only(opt.input, opt.dump_ast);
     cleanup(&opt, NULL);

@@ -20,7 +20,7 @@
 typedef enum pn_key {
   K_INPUT, K_OUTPUT, K_WIDTH, K_HEIGHT, K_FORMAT, K_FILETYPE, K_BITS, K_EXR_FLOAT, K_THREADS,
   K_LIBPATH, K_QUIET, K_VERBOSE, K_DISPLAY, K_HELP, K_VERSION, K_PARSE_ONLY, K_DUMP_AST,
-  K_DUMP_SCENE, K_MAX_LOOP, K_MAX_DEPTH, K_DEFINE
+  K_DUMP_SCENE, K_MAX_LOOP, K_MAX_DEPTH, K_DEFINE, K_CROSSCHECK
 } pn_key;
 
 /* Parsing state shared by argv and the INI files it names. */
@@ -193,6 +193,7 @@ static int apply(parse_ctx *c, pn_key k, const char *val, const char *where) {
     return set_number(c, &o->max_loop_iterations, "loop limit", 1, 2000000000, val, where);
   case K_MAX_DEPTH: return set_number(c, &o->max_macro_depth, "nesting limit", 1, 100000, val, where);
   case K_DEFINE: return add_define(c, val, where);
+  case K_CROSSCHECK: o->crosscheck = true; return 0;
   case K_VERBOSE:
   case K_DISPLAY:
     if (val && !parse_bool(val, &b))
@@ -268,6 +269,7 @@ static const gnu_option gnu_options[] = {
   {"parse-only", 0, K_PARSE_ONLY, false}, {"dump-ast", 0, K_DUMP_AST, false},
   {"dump-scene", 0, K_DUMP_SCENE, false}, {"max-loop-iterations", 0, K_MAX_LOOP, true},
   {"max-macro-depth", 0, K_MAX_DEPTH, true}, {"define", 0, K_DEFINE, true},
+  {"crosscheck", 0, K_CROSSCHECK, false},
   {NULL, '?', K_HELP, false},
 };
 #define N_GNU (sizeof gnu_options / sizeof gnu_options[0])
@@ -614,6 +616,8 @@ void pn_options_usage(FILE *out) {
     "      --parse-only           read and check the scene; render nothing\n"
     "      --dump-ast             print the syntax tree of every file read\n"
     "      --dump-scene           print the evaluated scene; render nothing\n"
+    "      --crosscheck           render with penumbra and with POV-Ray at the same\n"
+    "                             size and print RMSE, PSNR, share off by 8/255\n"
     "      --max-loop-iterations N  stop a #while/#for after N rounds with an error\n"
     "                             (default 10000000)\n"
     "      --max-macro-depth N    limit nested macro calls and includes (default 500)\n"

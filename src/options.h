@@ -29,6 +29,7 @@ typedef struct pn_options {
   bool dump_scene;       /* --dump-scene: print the evaluated scene entities */
   int max_loop_iterations; /* --max-loop-iterations: per #while/#for (default 10,000,000) */
   int max_macro_depth;   /* --max-macro-depth: nested macro calls and includes (default 500) */
+  bool crosscheck;       /* --crosscheck: render with penumbra and POV-Ray and compare */
   char **defines;        /* Declare=NAME=VALUE / --define NAME=VALUE, in order ("NAME=VALUE") */
   int n_defines;
 } pn_options;
