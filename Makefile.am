@@ -97,8 +97,8 @@ AM_TESTS_ENVIRONMENT = \
 	POVRAY='$(POVRAY)'; top_srcdir='$(abs_top_srcdir)'; \
 	export PENUMBRA PENUMBRA_COMPARE POVRAY top_srcdir;
 
-EXTRA_DIST = grammar/parser.y grammar/scanner.l $(SCRIPT_TESTS) tests/lib.sh tests/parse tests/scenes docs \
-	scenes README.md quickstart .ci/run
+EXTRA_DIST = grammar/parser.y grammar/scanner.l $(SCRIPT_TESTS) tests/lib.sh tests/lang tests/scenes docs \
+	scenes README.md quickstart .ci/run scripts
 
 # `make demo`: render the demo scene
 demo: src/penumbra

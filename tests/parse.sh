@@ -1,10 +1,10 @@
 #!/bin/sh
-# parse.sh — data-driven front-end cases in tests/parse/: NAME.pov with NAME.out (the exact
+# parse.sh — data-driven front-end cases in tests/lang/: NAME.pov with NAME.out (the exact
 # messages the scene prints with #debug, exit status 0) or NAME.err (the exact diagnostics,
 # caret lines included, exit status 2); NAME.args, when present, holds extra command-line
 # arguments. Scenes are evaluated with --dump-scene (no render).
 . "$top_srcdir/tests/lib.sh"
-cd "$top_srcdir/tests/parse"
+cd "$top_srcdir/tests/lang"
 for pov in *.pov; do
   name=${pov%.pov}
   set --
