@@ -119,7 +119,9 @@ pn_object *pn_eval_material(pn_eval *ev, const pn_ast *block);
 void pn_eval_mesh(pn_eval *ev, pn_cursor *c, pn_object *o, bool mesh2);
 void pn_object_transform(pn_object *o, const pn_xform *t);
 pn_object *pn_object_copy(const pn_object *src);
-void pn_object_resolve(pn_eval *ev, pn_object *o, pn_texture *tex, pn_interior *in);
+void pn_object_resolve(pn_eval *ev, pn_object *o, pn_texture *tex, pn_interior *in,
+                       pn_motion *motion);
+pn_motion *pn_eval_motion(pn_eval *ev, const pn_ast *block);
 
 /* Blocks (eval_scene.c, eval_texture.c). */
 pn_value pn_eval_block(pn_eval *ev, const pn_ast *block);  /* a block as a value */

@@ -17,7 +17,21 @@ static bool is_csg(const pn_object *o) {
          o->shape == PN_SHAPE_INTERSECTION || o->shape == PN_SHAPE_DIFFERENCE;
 }
 
+/* The textures (and clipping objects' textures) of an object tree: they live in world space at
+ * the shutter's opening, so a moving object's later transformations still move them. */
+static void textures_transform(pn_object *o, const pn_xform *t) {
+  if (o->texture) pn_texture_transform(o->texture, t);
+  for (int i = 0; i < o->n_children; i++) textures_transform(o->children[i], t);
+  for (int i = 0; i < o->n_clipped_by; i++) textures_transform(o->clipped_by[i], t);
+}
+
 void pn_object_transform(pn_object *o, const pn_xform *t) {
+  if (o->motion) {           /* after the motion block: part of the motion's `after` */
+    pn_xform_then(&o->motion->after, t);
+    textures_transform(o, t);
+    if (o->bounded_by) pn_object_transform(o->bounded_by, t);
+    return;
+  }
   if (is_csg(o)) {
     for (int i = 0; i < o->n_children; i++) pn_object_transform(o->children[i], t);
   } else {
@@ -42,17 +56,26 @@ pn_object *pn_object_copy(const pn_object *src) {
     for (int i = 0; i < src->n_clipped_by; i++) o->clipped_by[i] = pn_object_copy(src->clipped_by[i]);
   }
   if (src->bounded_by) o->bounded_by = pn_object_copy(src->bounded_by);
+  if (src->motion) {
+    o->motion = pn_arena_alloc(sizeof *o->motion);
+    *o->motion = *src->motion;   /* its ops are shared: never changed after evaluation */
+  }
   return o;   /* meshes and points are shared: they are never changed after evaluation */
 }
 
-void pn_object_resolve(pn_eval *ev, pn_object *o, pn_texture *tex, pn_interior *in) {
+void pn_object_resolve(pn_eval *ev, pn_object *o, pn_texture *tex, pn_interior *in,
+                       pn_motion *motion) {
   if (o->texture) tex = o->texture;
   if (o->interior) in = o->interior;
+  if (o->motion && motion && o->motion != motion)
+    pn_eval_fail(ev, o->motion->loc, "motion inside a moving object is not supported by penumbra");
+  if (o->motion) motion = o->motion;
   if (!tex) tex = pn_texture_copy(ev->default_texture);
   o->texture = tex;
   o->interior = in;
-  for (int i = 0; i < o->n_children; i++) pn_object_resolve(ev, o->children[i], tex, in);
-  for (int i = 0; i < o->n_clipped_by; i++) pn_object_resolve(ev, o->clipped_by[i], tex, in);
+  o->motion = motion;
+  for (int i = 0; i < o->n_children; i++) pn_object_resolve(ev, o->children[i], tex, in, motion);
+  for (int i = 0; i < o->n_clipped_by; i++) pn_object_resolve(ev, o->clipped_by[i], tex, in, motion);
 }
 
 /* ---- building blocks */
@@ -170,7 +193,9 @@ static bool object_modifier(pn_eval *ev, pn_cursor *c, const pn_item *it, pn_obj
   case PN_KW_CLIPPED_BY: object_list_block(ev, it->node, o, true); return true;
   case PN_KW_BOUNDED_BY: object_list_block(ev, it->node, o, false); return true;
   case PN_KW_MOTION:
-    pn_eval_fail(ev, it->loc, "'motion' is not supported by penumbra yet");
+    if (o->motion) pn_eval_fail(ev, it->loc, "an object has one motion block at most");
+    o->motion = pn_eval_motion(ev, it->node);
+    return true;
   default: return false;
   }
 }

@@ -65,6 +65,50 @@ bool pn_eval_transform_item(pn_eval *ev, pn_cursor *c, const pn_item *it, pn_xfo
   }
 }
 
+/* ---- motion { … } */
+
+pn_motion *pn_eval_motion(pn_eval *ev, const pn_ast *block) {
+  pn_motion *m = pn_arena_alloc(sizeof *m);
+  pn_xform_identity(&m->after);
+  m->loc = block->loc;
+  pn_cursor c;
+  pn_cursor_init(&c, ev, block->a);
+  for (pn_item it = pn_cursor_next(&c); it.kind != PN_ITEM_END; it = pn_cursor_next(&c)) {
+    pn_motion_op op;
+    memset(&op, 0, sizeof op);
+    if (it.kind != PN_ITEM_WORD) pn_eval_unexpected(ev, &it, "a motion block");
+    switch (it.kw) {
+    case PN_KW_TRANSLATE: op.kind = PN_MOTION_TRANSLATE; op.v = pn_cursor_vector(&c, "a translation"); break;
+    case PN_KW_ROTATE: op.kind = PN_MOTION_ROTATE; op.v = pn_cursor_vector(&c, "a rotation"); break;
+    case PN_KW_SCALE: {
+      pn_item at = pn_cursor_peek(&c);
+      op.kind = PN_MOTION_SCALE;
+      op.v = pn_cursor_vector(&c, "a scale");
+      if (op.v.x <= 0 || op.v.y <= 0 || op.v.z <= 0)
+        pn_eval_fail(ev, at.loc, "a scale in motion { } must be positive (it grows geometrically)");
+      break;
+    }
+    case PN_KW_MATRIX: {
+      pn_item at = pn_cursor_peek(&c);
+      pn_value v = pn_cursor_value(&c, "a matrix <12 values>");
+      if (v.type != PN_V_MATRIX) pn_eval_fail(ev, at.loc, "matrix needs a vector of 12 values");
+      op.kind = PN_MOTION_MATRIX;
+      memcpy(op.m, v.ptr, sizeof op.m);
+      break;
+    }
+    default:
+      pn_eval_fail(ev, it.loc, "motion { } takes translate, rotate, scale and matrix, not '%s'",
+                   pn_keyword_name(it.kw));
+    }
+    pn_motion_op *ops = pn_arena_alloc(sizeof *ops * (size_t)(m->n_ops + 1));
+    if (m->n_ops) memcpy(ops, m->ops, sizeof *ops * (size_t)m->n_ops);
+    ops[m->n_ops++] = op;
+    m->ops = ops;
+  }
+  pn_cursor_done(&c);
+  return m;
+}
+
 /* ---- camera: placement keywords are gathered, then applied in POV-Ray's order */
 
 typedef struct camera_build {
@@ -201,13 +245,19 @@ static pn_camera *eval_camera(pn_eval *ev, const pn_ast *block) {
   for (pn_item it = pn_cursor_next(&c); it.kind != PN_ITEM_END; it = pn_cursor_next(&c)) {
     pn_xform t;
     if (it.kind == PN_ITEM_VALUE && it.val.type == PN_V_CAMERA) { *b.cam = *(pn_camera *)it.val.ptr; continue; }
-    if (pn_eval_transform_item(ev, &c, &it, &t)) { pn_xform_then(&b.xf, &t); continue; }
+    if (pn_eval_transform_item(ev, &c, &it, &t)) {
+      pn_xform_then(b.cam->motion ? &b.cam->motion->after : &b.xf, &t);
+      continue;
+    }
     if (it.kind == PN_ITEM_BLOCK && (it.kw == PN_KW_FOCAL_BLUR || it.kw == PN_KW_SHUTTER)) {
       camera_sub_block(ev, it.node, &b);
       continue;
     }
-    if (it.kind == PN_ITEM_BLOCK && it.kw == PN_KW_MOTION)
-      pn_eval_fail(ev, it.loc, "'motion' is not supported by penumbra yet");
+    if (it.kind == PN_ITEM_BLOCK && it.kw == PN_KW_MOTION) {
+      if (b.cam->motion) pn_eval_fail(ev, it.loc, "a camera has one motion block at most");
+      b.cam->motion = pn_eval_motion(ev, it.node);
+      continue;
+    }
     if (it.kind != PN_ITEM_WORD) pn_eval_unexpected(ev, &it, "a camera");
     camera_word(ev, &c, &it, &b);
   }
@@ -280,10 +330,14 @@ static pn_light *eval_light(pn_eval *ev, const pn_ast *block) {
     if (it.kind == PN_ITEM_VALUE && pn_value_to_color(&it.val, col)) {
       l->color = pn_rgb_make(col[0], col[1], col[2]);
     } else if (pn_eval_transform_item(ev, &c, &it, &t)) {
-      l->pos = pn_xform_point(&t, l->pos);
-      l->point_at = pn_xform_point(&t, l->point_at);
-      l->axis1 = pn_xform_vector(&t, l->axis1);
-      l->axis2 = pn_xform_vector(&t, l->axis2);
+      if (l->motion) {
+        pn_xform_then(&l->motion->after, &t);   /* applied after the motion, at every instant */
+      } else {
+        l->pos = pn_xform_point(&t, l->pos);
+        l->point_at = pn_xform_point(&t, l->point_at);
+        l->axis1 = pn_xform_vector(&t, l->axis1);
+        l->axis2 = pn_xform_vector(&t, l->axis2);
+      }
       if (l->looks_like) pn_object_transform(l->looks_like, &t);
     } else if (it.kind == PN_ITEM_BLOCK && it.kw == PN_KW_LOOKS_LIKE) {
       pn_cursor lc;
@@ -299,7 +353,8 @@ static pn_light *eval_light(pn_eval *ev, const pn_ast *block) {
       pn_object_transform(l->looks_like, &to);
       l->looks_like->flags |= PN_OBJ_NO_SHADOW;
     } else if (it.kind == PN_ITEM_BLOCK && it.kw == PN_KW_MOTION) {
-      pn_eval_fail(ev, it.loc, "'motion' is not supported by penumbra yet");
+      if (l->motion) pn_eval_fail(ev, it.loc, "a light_source has one motion block at most");
+      l->motion = pn_eval_motion(ev, it.node);
     } else if (it.kind == PN_ITEM_WORD) {
       light_word(ev, &c, &it, l);
     } else {
@@ -343,6 +398,38 @@ static void eval_global_settings(pn_eval *ev, const pn_ast *block) {
       pn_diag_warning(it.loc, "noise_generator is ignored: penumbra has one noise function");
       break;
     case PN_KW_CHARSET: pn_cursor_next(&c); break;  /* strings are bytes either way */
+    case PN_KW_SAMPLES: {
+      double a = pn_cursor_float(&c, "the number of samples per pixel"), b2 = a;
+      pn_item more = pn_cursor_peek(&c);
+      if (more.kind == PN_ITEM_VALUE && more.val.type == PN_V_FLOAT) { pn_cursor_next(&c); b2 = more.val.v[0]; }
+      if (a < 1 || b2 < a || b2 > 1e6) pn_eval_fail(ev, at.loc, "samples needs [MIN,] MAX with 1 <= MIN <= MAX");
+      g->samples_min = (int)a;
+      g->samples_max = (int)b2;
+      break;
+    }
+    case PN_KW_SAMPLER: {
+      pn_item w = pn_cursor_next(&c);
+      if (w.kind == PN_ITEM_WORD && w.kw == PN_KW_SOBOL) g->sampler = PN_SAMPLER_SOBOL;
+      else if (w.kind == PN_ITEM_WORD && w.kw == PN_KW_STRATIFIED) g->sampler = PN_SAMPLER_STRATIFIED;
+      else if (w.kind == PN_ITEM_WORD && w.kw == PN_KW_RANDOM) g->sampler = PN_SAMPLER_RANDOM;
+      else pn_eval_fail(ev, w.loc, "sampler takes sobol, stratified or random");
+      break;
+    }
+    case PN_KW_PIXEL_FILTER: {
+      pn_item w = pn_cursor_next(&c);
+      if (w.kind == PN_ITEM_WORD && w.kw == PN_KW_BOX) g->pixel_filter = PN_FILTER_BOX;
+      else if (w.kind == PN_ITEM_WORD && (w.kw == PN_KW_TENT || w.kw == PN_KW_TRIANGLE)) g->pixel_filter = PN_FILTER_TENT;
+      else if (w.kind == PN_ITEM_WORD && w.kw == PN_KW_GAUSSIAN) g->pixel_filter = PN_FILTER_GAUSSIAN;
+      else if (w.kind == PN_ITEM_WORD && w.kw == PN_KW_MITCHELL) g->pixel_filter = PN_FILTER_MITCHELL;
+      else pn_eval_fail(ev, w.loc, "pixel_filter takes box, tent, gaussian or mitchell");
+      pn_item width = pn_cursor_peek(&c);
+      if (width.kind == PN_ITEM_VALUE && width.val.type == PN_V_FLOAT) {
+        pn_cursor_next(&c);
+        if (width.val.v[0] <= 0) pn_eval_fail(ev, width.loc, "the filter width must be positive");
+        g->filter_width = width.val.v[0];
+      }
+      break;
+    }
     default:
       if (pn_keyword_class(it.kw) == PN_KWC_UNSUPPORTED) pn_eval_unexpected(ev, &it, "global_settings");
       pn_eval_fail(ev, it.loc, "'%s' in global_settings is not supported by penumbra", pn_keyword_name(it.kw));
@@ -480,7 +567,7 @@ void pn_eval_statement(pn_eval *ev, const pn_item *it) {
   default: {
     if (!pn_eval_is_object_keyword(it->kw)) pn_eval_unexpected(ev, it, "the scene");
     pn_object *o = pn_eval_object(ev, it->node);
-    pn_object_resolve(ev, o, NULL, NULL);
+    pn_object_resolve(ev, o, NULL, NULL, NULL);
     pn_scene_add_object(ev->scene, o);
   }
   }

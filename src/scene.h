@@ -218,6 +218,28 @@ typedef struct pn_mesh {
   bool has_inside_vector;
 } pn_mesh;
 
+/* motion { TRANSFORMATIONS }: over the shutter, none of them at its opening and all at its
+ * closing. With s in 0..1 the fraction of the exposure: translate v moves by s·v, rotate v
+ * turns by s·v (degrees, x then y then z), scale v scales by v^s per axis, matrix m blends
+ * (1-s)·I + s·m. The transformations given after the motion block are `after`: the moving
+ * thing's transform at time s is after ∘ M(s) ∘ (what came before the block). */
+typedef enum pn_motion_kind {
+  PN_MOTION_TRANSLATE, PN_MOTION_ROTATE, PN_MOTION_SCALE, PN_MOTION_MATRIX
+} pn_motion_kind;
+
+typedef struct pn_motion_op {
+  pn_motion_kind kind;
+  pn_vec3 v;             /* translate, rotate (degrees), scale */
+  double m[12];          /* matrix, in POV-Ray's row-vector order */
+} pn_motion_op;
+
+typedef struct pn_motion {
+  pn_motion_op *ops;     /* in the order written */
+  int n_ops;
+  pn_xform after;        /* the transformations given after the motion block */
+  pn_loc loc;
+} pn_motion;
+
 typedef struct pn_object pn_object;
 struct pn_object {
   pn_shape_kind shape;    /* primitive or CSG operation */
@@ -235,6 +257,9 @@ struct pn_object {
   struct pn_texture *texture;   /* never NULL after evaluation (CSG children inherit it) */
   struct pn_interior *interior; /* NULL: the default interior */
   struct pn_light *light; /* a light_source inside a CSG (then shape is unused) */
+  pn_motion *motion;      /* NULL: static. A CSG's children share their node's motion. Textures
+                             stay in world space at the shutter's opening: evaluate them at
+                             after ∘ M(s)^-1 ∘ after^-1 (p) */
   unsigned flags;         /* pn_object_flags */
   pn_loc loc;
 };
@@ -266,6 +291,7 @@ typedef struct pn_light {
   bool shadowless;
   bool no_media_interaction;  /* media_interaction off (penumbra has no media) */
   pn_object *looks_like;   /* an object drawn at the light, or NULL */
+  pn_motion *motion;       /* NULL: static; pos, point_at and the axes move with it */
   pn_loc loc;
 } pn_light;
 
@@ -291,6 +317,7 @@ typedef struct pn_camera {
   double confidence, variance;             /* defaults 0.9, 1/128 */
   double shutter_open, shutter_close;      /* default 0, 1 */
   pn_shutter shutter;                      /* default box */
+  pn_motion *motion;                       /* NULL: static; the whole camera moves with it */
   pn_loc loc;
 } pn_camera;
 
@@ -314,8 +341,22 @@ typedef struct pn_sky_sphere {
   pn_loc loc;
 } pn_sky_sphere;
 
+typedef enum pn_sampler_kind {
+  PN_SAMPLER_DEFAULT,        /* not chosen in the scene */
+  PN_SAMPLER_SOBOL, PN_SAMPLER_STRATIFIED, PN_SAMPLER_RANDOM
+} pn_sampler_kind;
+
+typedef enum pn_filter_kind {
+  PN_FILTER_DEFAULT,         /* not chosen in the scene */
+  PN_FILTER_BOX, PN_FILTER_TENT, PN_FILTER_GAUSSIAN, PN_FILTER_MITCHELL
+} pn_filter_kind;
+
 typedef struct pn_globals {
   double assumed_gamma;      /* 0 = not given */
+  int samples_min, samples_max;   /* penumbra: samples [MIN,] MAX per pixel; 0 = not given */
+  pn_sampler_kind sampler;   /* penumbra: sampler sobol | stratified | random */
+  pn_filter_kind pixel_filter;    /* penumbra: pixel_filter box | tent | gaussian | mitchell [W] */
+  double filter_width;       /* 0 = the filter's default width */
   int max_trace_level;       /* default 5 */
   double adc_bailout;        /* default 1/255 */
   pn_rgb ambient_light;      /* default 1 */

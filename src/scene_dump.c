@@ -63,6 +63,20 @@ static void xform(FILE *f, const pn_xform *t) {
 
 static void indent(FILE *f, int depth) { fprintf(f, "%*s", 2 * depth, ""); }
 
+static void motion(FILE *f, const pn_motion *m) {
+  static const char *const kinds[] = {"translate", "rotate", "scale", "matrix"};
+  if (!m) return;
+  fputs(" motion {", f);
+  for (int i = 0; i < m->n_ops; i++) {
+    const pn_motion_op *op = &m->ops[i];
+    fprintf(f, " %s ", kinds[op->kind]);
+    if (op->kind == PN_MOTION_MATRIX) vec(f, op->m, 12);
+    else { double a[3] = {op->v.x, op->v.y, op->v.z}; vec(f, a, 3); }
+  }
+  fputs(" }", f);
+  xform(f, &m->after);
+}
+
 static void mods(FILE *f, const pn_pattern_mods *m) {
   if (m->turbulence.x || m->turbulence.y || m->turbulence.z) {
     v3(f, "turbulence", m->turbulence);
@@ -213,6 +227,7 @@ static void object(FILE *f, const pn_object *o, int depth) {
             o->mesh->has_inside_vector ? " inside_vector" : "");
   flags(f, o->flags);
   if (o->has_xform) xform(f, &o->xform);
+  if (!o->n_children) motion(f, o->motion);
   fputc('\n', f);
   bool csg = o->n_children > 0 || o->shape >= PN_SHAPE_UNION;
   if (o->texture && !csg) texture(f, o->texture, depth + 1);
@@ -256,6 +271,7 @@ static void camera(FILE *f, const pn_camera *c) {
     fl(f, "close", c->shutter_close);
     fputs(c->shutter == PN_SHUTTER_BOX ? " box" : " triangle", f);
   }
+  motion(f, c->motion);
   fputc('\n', f);
 }
 
@@ -284,6 +300,7 @@ static void light(FILE *f, const pn_light *l) {
   if (l->fade_distance) { fl(f, "fade_distance", l->fade_distance); fl(f, "fade_power", l->fade_power); }
   if (l->shadowless) fputs(" shadowless", f);
   if (l->no_media_interaction) fputs(" media_interaction off", f);
+  motion(f, l->motion);
   fputc('\n', f);
   if (l->looks_like) object(f, l->looks_like, 1);
 }
@@ -298,6 +315,14 @@ void pn_scene_dump(const pn_scene *scene, void *file) {
   fprintf(f, " max_trace_level %d", g->max_trace_level);
   fl(f, "adc_bailout", g->adc_bailout);
   rgb(f, "ambient_light", g->ambient_light);
+  if (g->samples_max) fprintf(f, " samples %d %d", g->samples_min, g->samples_max);
+  if (g->sampler) fprintf(f, " sampler %s", g->sampler == PN_SAMPLER_SOBOL ? "sobol" :
+                          g->sampler == PN_SAMPLER_STRATIFIED ? "stratified" : "random");
+  if (g->pixel_filter) {
+    static const char *const filters[] = {"", "box", "tent", "gaussian", "mitchell"};
+    fprintf(f, " pixel_filter %s", filters[g->pixel_filter]);
+    fl(f, "width", g->filter_width);
+  }
   fputs("\nbackground ", f);
   vec(f, scene->background.c, 5);
   fputc('\n', f);
