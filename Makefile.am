@@ -40,7 +40,8 @@ SHADING = \
 # --- sampling and the render loop (issue 6)
 SAMPLING = \
 	src/camera.c src/camera.h src/sampler.c src/sampler.h \
-	src/render.c src/render.h src/progress.c src/progress.h
+	src/render.c src/render.h src/progress.c src/progress.h \
+	src/motion.c src/motion.h
 
 # --- images in and out
 IMAGE = \
