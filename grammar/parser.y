@@ -73,13 +73,12 @@ static void pn_yyerror(const pn_loc *loc, yyscan_t scanner, pn_lexctx *ctx, cons
 %token <str> BADDIRECTIVE "unsupported directive"
 
 %type <node> items item directive elsepart cases params param rhs
-%type <node> expr full primary colorexpr vlist args arglist arg dims inits initlist init member
+%type <node> expr full primary vlist args arglist arg dims inits initlist init member
 
 %destructor { free($$); } <str>
 
 %precedence ITEM
-%precedence CEXPR
-%precedence COLORCOMP
+%left COLORCOMP
 %precedence PREFIX
 %right '?' ':'
 %left '|'
@@ -195,13 +194,10 @@ expr:
 | '+' expr %prec UNARY                  { $$ = pn_ast_op(PN_AST_UNARY, '+', $2, NULL, NULL, @$); }
 | '!' expr %prec UNARY                  { $$ = pn_ast_op(PN_AST_UNARY, '!', $2, NULL, NULL, @$); }
 | COLORTYPE expr %prec PREFIX           { $$ = pn_ast_kwnode(PN_AST_COLORTYPE, $1, $2, NULL, @$); }
-| colorexpr %prec CEXPR                 { $$ = $1; }
-;
-
-colorexpr:
-  COLOR expr %prec PREFIX               { $$ = N(PN_AST_COLOR, $2, NULL, @$); }
-| COLOR COLORCOMP expr                  { $$ = pn_ast_kwnode(PN_AST_COLORCOMP, $2, NULL, $3, @$); }
-| colorexpr COLORCOMP expr              { $$ = pn_ast_kwnode(PN_AST_COLORCOMP, $2, $1, $3, @$); }
+| COLOR expr %prec PREFIX               { $$ = N(PN_AST_COLOR, $2, NULL, @$); }
+| COLORCOMP expr %prec PREFIX           { $$ = pn_ast_kwnode(PN_AST_COLORCOMP, $1, NULL, $2, @$); }
+| expr COLORCOMP expr                   { $$ = pn_ast_kwnode(PN_AST_COLORCOMP, $2, $1, $3, @$); }
+| expr COLORCOMP WORD expr %prec COLORCOMP { $$ = pn_ast_op(PN_AST_COLORALL, $3, $1, $4, pn_ast_kwnode(PN_AST_COLORCOMP, $2, NULL, NULL, @2), @$); }
 ;
 
 primary:
@@ -212,6 +208,7 @@ primary:
 | '(' full ')'                          { $$ = $2; }
 | '(' directive ')'                     { $$ = N(PN_AST_DIRVALUE, pn_ast_push(pn_ast_list(@2), $2), NULL, @$); }
 | '<' vlist '>'                         { $$ = N(PN_AST_VECTOR, $2, NULL, @$); }
+| '<' vlist ',' '>'                     { $$ = N(PN_AST_VECTOR, $2, NULL, @$); }
 | FUNC '(' args ')'                     { $$ = pn_ast_kwnode(PN_AST_CALL, $1, $3, NULL, @$); }
 | IDENT '(' args ')'                    { $$ = pn_ast_named(PN_AST_MACROCALL, $1, $3, NULL, @$); }
 | primary '.' member                    { $$ = N(PN_AST_MEMBER, $1, $3, @$); }
@@ -245,6 +242,7 @@ arglist:
 arg:
   full                                  { $$ = $1; }
 | WORD '{' items '}'                    { $$ = pn_ast_block($1, $3, @1); }
+| WORD '(' params ')' '{' items '}'     { $$ = pn_ast_op(PN_AST_FUNCTION, 0, $3, $6, NULL, @1); }
 ;
 
 dims:

@@ -33,6 +33,7 @@ typedef enum pn_ast_kind {
   PN_AST_COLOR,     /* color a (a may be NULL) */
   PN_AST_COLORTYPE, /* kw a: rgb … srgbft */
   PN_AST_COLORCOMP, /* a kw b: component modifier (a may be NULL) */
+  PN_AST_COLORALL,  /* a COMP kw b (c: the COMP): image_map's `"file" filter all 0.5` */
   PN_AST_ARRAY,     /* array a=LIST of dimension exprs, b=initialiser LIST or NULL */
   PN_AST_INIT,      /* { a=LIST } inside an array initialiser */
   PN_AST_FUNCTION,  /* function (a=LIST of IDENT params) { b=LIST }: a user function */

@@ -434,10 +434,40 @@ static bool is_directive(pn_ast_kind k) {
   return k >= PN_AST_DECLARE;
 }
 
+/* `"file" filter all 0.5` (image_map) reads as one expression; it is handed out as the four
+ * items it is: the value, the component keyword, `all`, the amount. */
+static pn_item split_color_all(pn_cursor *c, const pn_ast *node) {
+  pn_item it = {0};
+  it.kind = PN_ITEM_VALUE;
+  it.val = pn_eval_expr(c->ev, node->a);
+  it.loc = node->a->loc;
+  it.node = node->a;
+  pn_item w = {0};
+  w.kind = PN_ITEM_WORD;
+  w.kw = node->c->kw;
+  w.loc = node->c->loc;
+  c->pending[0] = w;
+  w.kw = (pn_kw)node->op;
+  c->pending[1] = w;
+  pn_item v = {0};
+  v.kind = PN_ITEM_VALUE;
+  v.val = pn_eval_expr(c->ev, node->b);
+  v.loc = node->b->loc;
+  v.node = node->b;
+  c->pending[2] = v;
+  c->n_pending = 3;
+  return it;
+}
+
 pn_item pn_cursor_next(pn_cursor *c) {
   if (c->has_peeked) {
     c->has_peeked = false;
     return c->peeked;
+  }
+  if (c->n_pending) {
+    pn_item p = c->pending[0];
+    memmove(c->pending, c->pending + 1, sizeof c->pending[0] * (size_t)--c->n_pending);
+    return p;
   }
   pn_item it = {0};
   for (;;) {
@@ -457,6 +487,26 @@ pn_item pn_cursor_next(pn_cursor *c) {
     case PN_AST_BLOCK: it.kind = PN_ITEM_BLOCK; return it;
     case PN_AST_BRACKET: it.kind = PN_ITEM_BRACKET; return it;
     case PN_AST_CONDBLOCK: return cond_block(c->ev, node);
+    case PN_AST_COLORALL: return split_color_all(c, node);
+    case PN_AST_COLORCOMP: {
+      /* `[0.2 green 0.3]`: a float, then a colour made of components */
+      const pn_ast *base = pn_eval_color_base(node);
+      if (!base) break;
+      pn_value bv = pn_eval_expr(c->ev, base);
+      if (bv.type != PN_V_FLOAT) break;
+      it.kind = PN_ITEM_VALUE;
+      it.val = bv;
+      it.loc = base->loc;
+      it.node = base;
+      pn_item col = {0};
+      col.kind = PN_ITEM_VALUE;
+      col.val = pn_eval_color_without_base(c->ev, node, base);
+      col.loc = node->loc;
+      col.node = node;
+      c->pending[0] = col;
+      c->n_pending = 1;
+      return it;
+    }
     case PN_AST_BADBLOCK: {
       const char *s = pn_eval_suggest(c->ev, node->str);
       if (s) pn_eval_fail(c->ev, node->loc, "unknown keyword '%s' (did you mean '%s'?)", node->str, s);

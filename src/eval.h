@@ -44,6 +44,7 @@ typedef struct pn_eval {
   pn_texture *default_texture;  /* #default */
   unsigned rand_seed_count;
   int function_depth;     /* user functions being evaluated: x, y, z … are their arguments */
+  const pn_ast *drop_color_base;  /* see pn_eval_color_without_base */
 } pn_eval;
 
 /* One evaluated item of a block: what a block interpreter reads. */
@@ -71,6 +72,8 @@ typedef struct pn_cursor {
   int n_frames, cap_frames;
   pn_item peeked;
   bool has_peeked;
+  pn_item pending[3];     /* items still to hand out from one node split in several */
+  int n_pending;
   pn_loc end_loc;         /* location reported for "expected … at end of block" */
 } pn_cursor;
 
@@ -104,6 +107,8 @@ double pn_eval_float(pn_eval *ev, const pn_ast *node);
 pn_value pn_eval_call(pn_eval *ev, const pn_ast *node);
 pn_value pn_eval_const(pn_eval *ev, const pn_ast *node);
 pn_value pn_eval_macro_value(pn_eval *ev, const pn_ast *call);
+const pn_ast *pn_eval_color_base(const pn_ast *node);
+pn_value pn_eval_color_without_base(pn_eval *ev, const pn_ast *node, const pn_ast *base);
 bool pn_value_truth(pn_eval *ev, const pn_value *v, pn_loc loc);
 bool pn_value_to_color(const pn_value *v, double out[5]);
 bool pn_value_to_vec3(const pn_value *v, pn_vec3 *out);

@@ -183,7 +183,8 @@ static pn_value color_type(pn_eval *ev, const pn_ast *node) {
 
 static pn_value color_comp(pn_eval *ev, const pn_ast *node) {
   double c[5] = {0};
-  if (node->a) {
+  /* the float before `green 0.3` in `[0.2 green 0.3]` (drop_color_base) is not part of it */
+  if (node->a && node->a != ev->drop_color_base) {
     pn_value base = pn_eval_expr(ev, node->a);
     if (!pn_value_to_color(&base, c))
       pn_eval_fail(ev, node->a->loc, "expected a colour, found a %s", pn_value_type_name(base.type));
@@ -293,6 +294,25 @@ static pn_value array_value(pn_eval *ev, const pn_ast *node) {
   return r;
 }
 
+/* The leftmost operand of a chain `X red 1 green 2`. */
+const pn_ast *pn_eval_color_base(const pn_ast *node) {
+  while (node->kind == PN_AST_COLORCOMP && node->a) {
+    if (node->a->kind != PN_AST_COLORCOMP) return node->a;
+    node = node->a;
+  }
+  return NULL;
+}
+
+/* The colour of a component chain without its leftmost operand (which the caller took as a
+ * separate float item). */
+pn_value pn_eval_color_without_base(pn_eval *ev, const pn_ast *node, const pn_ast *base) {
+  const pn_ast *saved = ev->drop_color_base;
+  ev->drop_color_base = base;
+  pn_value v = color_comp(ev, node);
+  ev->drop_color_base = saved;
+  return v;
+}
+
 /* The one value a list of items gives (directives run on the way): a macro body used as a
  * value, or ( #if … #end ). */
 static pn_value single_value(pn_eval *ev, const pn_ast *list, pn_loc loc, const char *macro) {
@@ -398,6 +418,9 @@ pn_value pn_eval_expr(pn_eval *ev, const pn_ast *node) {
   case PN_AST_ARRAY: return array_value(ev, node);
   case PN_AST_BLOCK: return pn_eval_block(ev, node);
   case PN_AST_DIRVALUE: return single_value(ev, node->a, node->loc, NULL);
+  case PN_AST_COLORALL:
+    pn_eval_fail(ev, node->c->loc, "'%s %s' belongs in an image_map", pn_keyword_name(node->c->kw),
+                 pn_keyword_name((pn_kw)node->op));
   default:
     pn_eval_fail(ev, node->loc, "expected a value here");
   }

@@ -557,7 +557,15 @@ void pn_eval_statement(pn_eval *ev, const pn_item *it) {
   if (it->kind != PN_ITEM_BLOCK) pn_eval_unexpected(ev, it, "the scene");
   switch (it->kw) {
   case PN_KW_CAMERA: ev->scene->camera = *eval_camera(ev, it->node); return;
-  case PN_KW_LIGHT_SOURCE: pn_scene_add_light(ev->scene, eval_light(ev, it->node)); return;
+  case PN_KW_LIGHT_SOURCE: {
+    pn_light *l = eval_light(ev, it->node);
+    pn_scene_add_light(ev->scene, l);
+    if (l->looks_like) {   /* drawn as an ordinary object that casts no shadow */
+      pn_object_resolve(ev, l->looks_like, NULL, NULL, l->motion);
+      pn_scene_add_object(ev->scene, l->looks_like);
+    }
+    return;
+  }
   case PN_KW_GLOBAL_SETTINGS: eval_global_settings(ev, it->node); return;
   case PN_KW_BACKGROUND: eval_background(ev, it->node); return;
   case PN_KW_FOG: add_fog(ev, eval_fog(ev, it->node)); return;

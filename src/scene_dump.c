@@ -132,6 +132,8 @@ static void pigment(FILE *f, const pn_pigment *p, int depth, const char *label) 
   if (p->image) fprintf(f, " \"%s\" %dx%d map_type %d interpolate %d%s", p->image->path,
                         p->image->image->width, p->image->image->height, p->image->map_type,
                         p->image->interpolate, p->image->once ? " once" : "");
+  if (p->image && p->image->filter_all) fl(f, "filter all", p->image->filter_all);
+  if (p->image && p->image->transmit_all) fl(f, "transmit all", p->image->transmit_all);
   mods(f, &p->mods);
   if (p->has_xform) xform(f, &p->xform);
   fputc('\n', f);
