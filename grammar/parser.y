@@ -106,6 +106,7 @@ item:
   WORD                                  { $$ = pn_ast_word($1, @$); }
 | WORD '{' items '}'                    { $$ = pn_ast_block($1, $3, @1); }
 | IDENT '{' items '}'                   { $$ = pn_ast_named(PN_AST_BADBLOCK, $1, $3, NULL, @1); }
+| WORD '{' items error '}'              { $$ = pn_ast_block($1, $3, @1); }
 | '[' items ']'                         { $$ = N(PN_AST_BRACKET, $2, NULL, @$); }
 | expr %prec ITEM                       { $$ = $1; }
 | directive                             { $$ = $1; }

@@ -121,6 +121,14 @@ static void object_list_block(pn_eval *ev, const pn_ast *block, pn_object *o, bo
   pn_cursor_done(&c);
 }
 
+static const char *shape_word(const pn_object *o) {
+  static const char *const names[] = {
+    "sphere", "plane", "box", "cylinder", "cone", "torus", "disc", "triangle", "smooth_triangle",
+    "polygon", "mesh", "union", "merge", "intersection", "difference",
+  };
+  return names[o->shape];
+}
+
 static bool object_flag(pn_cursor *c, const pn_item *it, pn_object *o) {
   unsigned flag = 0;
   switch (it->kw) {
@@ -136,6 +144,11 @@ static bool object_flag(pn_cursor *c, const pn_item *it, pn_object *o) {
   }
   bool on = pn_cursor_optional_bool(c);
   o->flags = on ? o->flags | flag : o->flags & ~flag;
+  if (flag == PN_OBJ_OPEN && o->shape != PN_SHAPE_CYLINDER && o->shape != PN_SHAPE_CONE)
+    pn_diag_warning(it->loc, "'open' has no effect on a %s (only on cylinders and cones)",
+                    shape_word(o));
+  if (flag == PN_OBJ_STURM && o->shape != PN_SHAPE_TORUS)
+    pn_diag_warning(it->loc, "'sturm' has no effect on a %s", shape_word(o));
   return true;
 }
 

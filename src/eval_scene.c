@@ -224,6 +224,8 @@ static void camera_finish(pn_eval *ev, camera_build *b, pn_loc loc) {
     cam->right = pn_v3_scale(r, hand > 0 ? rl : -rl);
     cam->up = pn_v3_scale(u, ul);
   }
+  if (cam->aperture == 0 && (b->has_focal_point || cam->blur_samples_max))
+    pn_diag_warning(loc, "focal_point and blur_samples have no effect without an aperture");
   if (!b->has_focal_point) cam->focal_point = b->has_look_at ? b->look_at : pn_v3_add(cam->location, cam->direction);
   cam->location = pn_xform_point(&b->xf, cam->location);
   cam->direction = pn_xform_vector(&b->xf, cam->direction);
@@ -280,7 +282,25 @@ static void light_area(pn_eval *ev, pn_cursor *c, pn_light *l, pn_loc loc) {
   (void)loc;
 }
 
-static void light_word(pn_eval *ev, pn_cursor *c, const pn_item *it, pn_light *l) {
+/* Where keywords were given that only some kinds of light use, for the warnings at the end. */
+typedef struct light_uses {
+  pn_loc spot;   /* radius, falloff, tightness, point_at: the first one given */
+  pn_kw spot_kw;
+  pn_loc area;   /* adaptive, jitter, circular, orient, area_illumination */
+  pn_kw area_kw;
+} light_uses;
+
+static void light_word(pn_eval *ev, pn_cursor *c, const pn_item *it, pn_light *l, light_uses *u) {
+  switch (it->kw) {
+  case PN_KW_POINT_AT: case PN_KW_RADIUS: case PN_KW_FALLOFF: case PN_KW_TIGHTNESS:
+    if (!u->spot.src) { u->spot = it->loc; u->spot_kw = it->kw; }
+    break;
+  case PN_KW_ADAPTIVE: case PN_KW_JITTER: case PN_KW_CIRCULAR: case PN_KW_ORIENT:
+  case PN_KW_AREA_ILLUMINATION:
+    if (!u->area.src) { u->area = it->loc; u->area_kw = it->kw; }
+    break;
+  default: break;
+  }
   switch (it->kw) {
   case PN_KW_SPOTLIGHT: l->kind = PN_LIGHT_SPOT; break;
   case PN_KW_CYLINDER: l->kind = PN_LIGHT_CYLINDER; break;
@@ -307,6 +327,8 @@ static void light_word(pn_eval *ev, pn_cursor *c, const pn_item *it, pn_light *l
 }
 
 static pn_light *eval_light(pn_eval *ev, const pn_ast *block) {
+  light_uses uses;
+  memset(&uses, 0, sizeof uses);
   pn_light *l = pn_arena_alloc(sizeof *l);
   l->loc = block->loc;
   l->color = pn_rgb_make(1, 1, 1);
@@ -356,12 +378,17 @@ static pn_light *eval_light(pn_eval *ev, const pn_ast *block) {
       if (l->motion) pn_eval_fail(ev, it.loc, "a light_source has one motion block at most");
       l->motion = pn_eval_motion(ev, it.node);
     } else if (it.kind == PN_ITEM_WORD) {
-      light_word(ev, &c, &it, l);
+      light_word(ev, &c, &it, l, &uses);
     } else {
       pn_eval_unexpected(ev, &it, "a light_source");
     }
   }
   pn_cursor_done(&c);
+  if (uses.spot.src && l->kind == PN_LIGHT_POINT && !l->parallel)
+    pn_diag_warning(uses.spot, "'%s' has no effect on a point light (only with spotlight, cylinder "
+                    "or parallel)", pn_keyword_name(uses.spot_kw));
+  if (uses.area.src && l->size1 == 0)
+    pn_diag_warning(uses.area, "'%s' has no effect without area_light", pn_keyword_name(uses.area_kw));
   return l;
 }
 
