@@ -10,6 +10,11 @@
 
 #define MAX_DEPTH 16
 #define N_SOURCES PN_PATTERN_N_SOURCES
+/* The tilt of a pattern-driven normal per unit of pattern slope (pattern space) and of bump
+ * size, measured against POV-Ray 3.7: `normal { gradient x 1 }` tilts a plane's normal by
+ * atan(0.1333), independently of the pattern's scale (POV-Ray's tetrahedral differences at
+ * the accuracy 0.02, not divided by it, times 5). */
+#define PATTERN_TILT (5.0 * 4.0 / 3.0 * PN_NORMAL_DELTA)
 
 /* The perturbation of the circular waves: the sum of each source's radial direction times the
  * slope of its wave. cosine: ripples (sine slope of a sawtooth-like ring), waves. */
@@ -49,6 +54,13 @@ static pn_vec3 pattern_slope(const pn_normal *nm, pn_vec3 p) {
   return pn_v3(g[0], g[1], g[2]);
 }
 
+/* A world-space normal taken into pattern space: the transpose of the forward matrix. */
+static pn_vec3 transpose_mul(const pn_xform *t, pn_vec3 n) {
+  return pn_v3(t->m[0][0] * n.x + t->m[1][0] * n.y + t->m[2][0] * n.z,
+               t->m[0][1] * n.x + t->m[1][1] * n.y + t->m[2][1] * n.z,
+               t->m[0][2] * n.x + t->m[1][2] * n.y + t->m[2][2] * n.z);
+}
+
 /* The perturbation vector (pattern space) of a leaf normal. */
 static pn_vec3 slope(const pn_normal *nm, pn_vec3 p) {
   pn_vec3 q = pn_pattern_warp(nm->pattern, &nm->mods, p);
@@ -61,7 +73,7 @@ static pn_vec3 slope(const pn_normal *nm, pn_vec3 p) {
   case PN_PATTERN_RIPPLES: return wave_slope(q, &nm->mods, false);
   case PN_PATTERN_WAVES: return wave_slope(q, &nm->mods, true);
   case PN_PATTERN_WRINKLES: return wrinkles_slope(q);
-  default: return pn_v3_neg(pattern_slope(nm, p));
+  default: return pn_v3_scale(pattern_slope(nm, p), -PATTERN_TILT);
   }
 }
 
@@ -84,11 +96,10 @@ static pn_vec3 perturb(const pn_normal *nm, pn_vec3 wp, pn_vec3 n, int depth) {
       return pn_v3_norm(pn_v3_add(pn_v3_scale(a, 1.0 - t), pn_v3_scale(b, t)));
     }
     if (nm->bump_size == 0.0) return n;
-    pn_vec3 s = slope(nm, p);
-    if (nm->has_xform) s = pn_xform_normal(&nm->xform, s);
-    /* only the part across the surface tilts it */
-    s = pn_v3_madd(s, n, -pn_v3_dot(s, n));
-    pn_vec3 r = pn_v3_madd(n, s, nm->bump_size);
+    /* tilted in pattern space, then back: the tilt does not depend on the pattern's scale */
+    pn_vec3 np = nm->has_xform ? pn_v3_norm(transpose_mul(&nm->xform, n)) : n;
+    pn_vec3 r = pn_v3_madd(np, slope(nm, p), nm->bump_size);
+    if (nm->has_xform) r = pn_xform_normal(&nm->xform, r);
     return pn_v3_len(r) > 0.0 ? pn_v3_norm(r) : n;
   }
   return n;

@@ -240,11 +240,21 @@ static void test_normals(void) {
   r = pn_normal_perturb(&nm, pn_v3(0.3, 0, 0.7), n);
   CHECK_NEAR(pn_v3_len(r), 1, 1e-12);
   CHECK(r.y < 1.0 && r.y > 0.0);
-  /* a gradient x normal tilts the normal against +x, by atan(bump_size) */
+  /* a gradient x normal tilts the normal against +x, by atan(0.1333 * bump_size) as in
+   * POV-Ray 3.7 (measured: a plane facing a light at its normal renders 0.99123 with
+   * normal { gradient x 1 }), whatever the pattern's scale */
   nm.pattern = PN_PATTERN_GRADIENT;
+  nm.bump_size = 1.0;
   pn_pattern_mods_default(PN_PATTERN_GRADIENT, &nm.mods);
   r = pn_normal_perturb(&nm, pn_v3(0.5, 0, 0), n);
-  CHECK_NEAR(r.x, -0.5 / sqrt(1.25), 1e-6);
+  CHECK_NEAR(r.y, 0.99123, 1e-4);
+  CHECK(r.x < 0.0);
+  nm.has_xform = true;
+  pn_xform_identity(&nm.xform);
+  pn_xform_scale(&nm.xform, pn_v3(0.25, 0.25, 0.25));
+  pn_vec3 r4 = pn_normal_perturb(&nm, pn_v3(0.125, 0, 0), n);
+  CHECK_NEAR(r4.x, r.x, 1e-9);
+  nm.has_xform = false;
   CHECK(pn_normal_perturb(NULL, pn_v3(0, 0, 0), n).y == 1.0);
 }
 
