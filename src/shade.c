@@ -8,9 +8,10 @@
 #include "texture.h"
 #include "xform.h"
 
-/* Relative size of the offsets of secondary rays off a surface: far above the rounding error
- * of a hit point (~1e-15 relative), far below anything visible. */
-#define SHADOW_EPS 1e-9
+/* Secondary rays start off their surface by the hit point's rounding-error bound
+ * (pn_trace_hit_error) times this margin, plus this floor relative to the point's size. */
+#define OFFSET_MARGIN 4.0
+#define OFFSET_FLOOR 1e-13
 /* Most surfaces a shadow ray looks through before the light counts as blocked. */
 #define MAX_SHADOW_HITS 64
 /* Distance standing in for "nothing hit" in fog. */
@@ -26,6 +27,11 @@ typedef struct ray_state {
 
 static double point_scale(pn_vec3 p) {
   return fmax(fmax(fabs(p.x), fabs(p.y)), fmax(fabs(p.z), 1.0));
+}
+
+/* How far off the surface a new ray from the world point p of hit starts. */
+static double hit_offset(const pn_hit *hit, pn_vec3 p) {
+  return OFFSET_MARGIN * pn_trace_hit_error(hit) + OFFSET_FLOOR * point_scale(p);
 }
 
 static double max3(pn_rgb c) { return fmax(c.r, fmax(c.g, c.b)); }
@@ -215,13 +221,23 @@ static pn_rgb sky(const pn_render_scene *rs, pn_vec3 dir) {
 
 /* ---- shadows */
 
+/* The texture of a hit for shadow rays: a mesh face's (first) texture, else the object's. */
+static const pn_texture *hit_texture(const pn_hit *hit) {
+  const pn_object *o = hit->obj;
+  const pn_mesh *m = o->shape == PN_SHAPE_MESH ? o->mesh : NULL;
+  if (!m || !m->face_textures || hit->face < 0 || (size_t)hit->face >= m->n_faces ||
+      m->face_textures[3 * (size_t)hit->face] < 0)
+    return o->texture;
+  return m->textures[m->face_textures[3 * (size_t)hit->face]];
+}
+
 /* What reaches p from a light dist away along unit l: 1 when nothing is in the way, the
  * product of the filter colours of transparent surfaces crossed, 0 when blocked. */
-static pn_rgb light_through(const pn_render_scene *rs, pn_vec3 p, pn_vec3 side, pn_vec3 l,
-                            double dist, pn_shade_ctx *ctx) {
-  pn_vec3 org = pn_v3_madd(p, side, SHADOW_EPS * point_scale(p));
+static pn_rgb light_through(const pn_render_scene *rs, pn_vec3 p, double off, pn_vec3 side,
+                            pn_vec3 l, double dist, pn_shade_ctx *ctx) {
+  pn_vec3 org = pn_v3_madd(p, side, off);
   pn_ray ray = {org, l, 0.0};
-  double tmax = dist - SHADOW_EPS * fmax(point_scale(p), dist);
+  double tmax = dist - off - OFFSET_FLOOR * fmax(point_scale(p), dist);
   ctx->stats.shadow_rays++;
   if (!(tmax > 0.0) || !pn_trace_occluded(rs, &ray, 0.0, tmax)) return rgb1(1.0);
   pn_rgb f = rgb1(1.0);
@@ -229,11 +245,11 @@ static pn_rgb light_through(const pn_render_scene *rs, pn_vec3 p, pn_vec3 side, 
   pn_hit hit;
   for (int i = 0; i < MAX_SHADOW_HITS; i++) {
     if (!pn_trace_nearest(rs, &ray, tmin, tmax, &hit)) return f;
-    tmin = hit.t + SHADOW_EPS * fmax(1.0, hit.t);
+    tmin = hit.t + OFFSET_MARGIN * pn_trace_hit_error(&hit) + OFFSET_FLOOR * fmax(1.0, hit.t);
     const pn_object *o = hit.obj;
     if (o->flags & PN_OBJ_NO_SHADOW) continue;
     pn_vec3 wp = pn_ray_at(&ray, hit.t);
-    f = pn_rgb_mul(f, pn_texture_shadow_filter(o->texture, wp));
+    f = pn_rgb_mul(f, pn_texture_shadow_filter(hit_texture(&hit), wp));
     if (max3(f) <= 0.0) return pn_rgb_make(0, 0, 0);
   }
   return pn_rgb_make(0, 0, 0);
@@ -247,6 +263,7 @@ typedef struct surface {
   pn_vec3 n;            /* unit geometric normal, facing the incoming ray */
   pn_vec3 d;            /* unit ray direction */
   bool entering;        /* the ray meets the outside of the surface */
+  double off;           /* how far off the surface secondary rays start (error bound) */
   const pn_object *obj;
 } surface;
 
@@ -270,7 +287,8 @@ static pn_rgb local_light(const pn_render_scene *rs, const surface *s, const pn_
     if (back && !(f->diffuse_back > 0.0 && ndl < 0.0 && gdl < 0.0)) continue;
     pn_rgb lc = pn_rgb_scale(L->color, k);
     if (!L->shadowless) {
-      lc = pn_rgb_mul(lc, light_through(rs, s->p, back ? pn_v3_neg(s->n) : s->n, l, dist, ctx));
+      lc = pn_rgb_mul(lc, light_through(rs, s->p, s->off, back ? pn_v3_neg(s->n) : s->n, l,
+                                        dist, ctx));
       if (max3(lc) <= 0.0) continue;
     }
     if (back) {   /* finish { diffuse A, B }: the light on the far side */
@@ -286,7 +304,7 @@ static pn_rgb local_light(const pn_render_scene *rs, const surface *s, const pn_
 /* A secondary ray from s along dir (side: the normal to start off). */
 static pn_rgb spawn(const pn_render_scene *rs, const surface *s, pn_vec3 side, pn_vec3 dir,
                     ray_state st, pn_shade_ctx *ctx) {
-  pn_ray r = {pn_v3_madd(s->p, side, SHADOW_EPS * point_scale(s->p)), dir, 0.0};
+  pn_ray r = {pn_v3_madd(s->p, side, s->off), dir, 0.0};
   return trace(rs, &r, st, ctx);
 }
 
@@ -366,6 +384,29 @@ static pn_rgb shade_part(const pn_render_scene *rs, const surface *s, const pn_t
   return col;
 }
 
+/* The texture parts at a hit: a mesh face's own texture, or the three corner textures of
+ * the face weighted by the hit's barycentric coordinates (as POV-Ray interpolates a mesh
+ * face with three texture indices); otherwise the object's texture. */
+static int hit_parts(const pn_hit *hit, pn_vec3 p, pn_tex_part *parts, int max) {
+  const pn_object *o = hit->obj;
+  const pn_mesh *m = o->shape == PN_SHAPE_MESH ? o->mesh : NULL;
+  if (!m || !m->face_textures || hit->face < 0 || (size_t)hit->face >= m->n_faces)
+    return pn_texture_parts(o->texture, p, parts, max);
+  const int *ft = m->face_textures + 3 * (size_t)hit->face;
+  if (ft[0] < 0) return pn_texture_parts(o->texture, p, parts, max);
+  if (ft[1] < 0 || (ft[0] == ft[1] && ft[1] == ft[2]))
+    return pn_texture_parts(m->textures[ft[0]], p, parts, max);
+  double w[3] = {1.0 - hit->u - hit->v, hit->u, hit->v};
+  int n = 0;
+  for (int k = 0; k < 3 && n < max; k++) {
+    if (!(w[k] > 0.0)) continue;
+    int got = pn_texture_parts(m->textures[ft[k] >= 0 ? ft[k] : ft[0]], p, parts + n, max - n);
+    for (int i = n; i < n + got; i++) parts[i].weight = pn_rgb_scale(parts[i].weight, w[k]);
+    n += got;
+  }
+  return n;
+}
+
 static pn_rgb shade_hit(const pn_render_scene *rs, const pn_ray *ray, const pn_hit *hit,
                         ray_state st, pn_shade_ctx *ctx) {
   surface s;
@@ -379,9 +420,10 @@ static pn_rgb shade_hit(const pn_render_scene *rs, const pn_ray *ray, const pn_h
   n = pn_v3_norm(n);
   s.d = pn_v3_norm(ray->dir);
   s.entering = pn_v3_dot(n, s.d) < 0.0;
+  s.off = hit_offset(hit, s.p);
   s.n = s.entering ? n : pn_v3_neg(n);   /* face the incoming ray */
   pn_tex_part parts[PN_TEXTURE_MAX_PARTS];
-  int np = pn_texture_parts(s.obj->texture, s.p, parts, PN_TEXTURE_MAX_PARTS);
+  int np = hit_parts(hit, s.p, parts, PN_TEXTURE_MAX_PARTS);
   pn_rgb col = pn_rgb_make(0, 0, 0);
   for (int i = 0; i < np; i++)
     col = pn_rgb_add(col, pn_rgb_mul(parts[i].weight, shade_part(rs, &s, &parts[i], st, ctx)));
@@ -408,7 +450,8 @@ static pn_rgb trace(const pn_render_scene *rs, const pn_ray *ray, ray_state st,
   for (int i = 0;; i++) {   /* reflection rays look past no_reflection objects */
     found = pn_trace_nearest(rs, ray, tmin, INFINITY, &hit);
     if (!found || !st.reflected || !(hit.obj->flags & PN_OBJ_NO_REFLECTION) || i > 16) break;
-    tmin = hit.t + SHADOW_EPS * fmax(1.0, hit.t);
+    tmin = hit.t + (OFFSET_MARGIN * pn_trace_hit_error(&hit) + OFFSET_FLOOR * fmax(1.0, hit.t)) /
+                       pn_v3_len(ray->dir);
   }
   double len = pn_v3_len(ray->dir);
   if (!found) {
