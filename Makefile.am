@@ -101,6 +101,11 @@ AM_TESTS_ENVIRONMENT = \
 EXTRA_DIST = grammar/parser.y grammar/scanner.l $(SCRIPT_TESTS) tests/lib.sh tests/lang tests/scenes docs \
 	scenes README.md quickstart .ci/run scripts
 
+# `make bench-parse`: the front end's 1,000,000-triangle mesh2 against POV-Ray (a report)
+bench-parse: src/penumbra
+	$(SHELL) $(srcdir)/scripts/bench-parse src/penumbra
+.PHONY: bench-parse
+
 # `make demo`: render the demo scene
 demo: src/penumbra
 	src/penumbra $(srcdir)/scenes/demo.pov +W640 +H480 -o demo.png

@@ -46,6 +46,7 @@ static void pn_yyerror(const pn_loc *loc, yyscan_t scanner, pn_lexctx *ctx, cons
 }
 
 %union {
+  struct { double v[3]; int dim; } vec;
   double num;
   char *str;
   pn_kw kw;
@@ -53,6 +54,7 @@ static void pn_yyerror(const pn_loc *loc, yyscan_t scanner, pn_lexctx *ctx, cons
 }
 
 %token <num> NUMBER "number"
+%token <vec> NUMVEC "vector"
 %token <str> STRING "string"
 %token <str> IDENT "identifier"
 %token <kw> WORD "keyword"
@@ -97,7 +99,7 @@ file:
 
 items:
   %empty                                { $$ = pn_ast_list(@$); }
-| items item                            { $$ = pn_ast_push($1, $2); }
+| items item                            { $$ = pn_ast_push_item($1, $2); }
 | items ','                             { $$ = $1; }
 | items ';'                             { $$ = $1; }
 ;
@@ -208,6 +210,7 @@ primary:
 | CONST                                 { $$ = pn_ast_kwnode(PN_AST_CONST, $1, NULL, NULL, @$); }
 | '(' full ')'                          { $$ = $2; }
 | '(' directive ')'                     { $$ = N(PN_AST_DIRVALUE, pn_ast_push(pn_ast_list(@2), $2), NULL, @$); }
+| NUMVEC                                { $$ = pn_ast_numvec($1.v, $1.dim, @$); }
 | '<' vlist '>'                         { $$ = N(PN_AST_VECTOR, $2, NULL, @$); }
 | '<' vlist ',' '>'                     { $$ = N(PN_AST_VECTOR, $2, NULL, @$); }
 | FUNC '(' args ')'                     { $$ = pn_ast_kwnode(PN_AST_CALL, $1, $3, NULL, @$); }

@@ -32,6 +32,8 @@ static void brace_open(pn_lexctx *ctx, int offset);
 
 DIGITS  [0-9]+
 EXP     [eE][-+]?[0-9]+
+NUM     [-+]?({DIGITS}"."?[0-9]*{EXP}?|"."{DIGITS}{EXP}?)
+SP      [ \t\r\n]*
 WORD    [A-Za-z_][A-Za-z0-9_]*
 
 %%
@@ -52,6 +54,20 @@ WORD    [A-Za-z_][A-Za-z0-9_]*
 
 {DIGITS}"."?[0-9]*{EXP}? |
 "."{DIGITS}{EXP}?       { yylval->num = strtod(yytext, NULL); return NUMBER; }
+
+"<"{SP}{NUM}{SP}(","{SP}{NUM}{SP}){1,2}">" {
+                          /* a vector of plain numbers, read as one token (mesh2 lists) */
+                          const char *p = yytext + 1;
+                          int n = 0;
+                          while (n < 3 && *p != '>') {
+                            char *end;
+                            yylval->vec.v[n++] = strtod(p, &end);
+                            p = end;
+                            while (*p == ' ' || *p == '\t' || *p == '\r' || *p == '\n' || *p == ',') p++;
+                          }
+                          yylval->vec.dim = n;
+                          return NUMVEC;
+                        }
 
 \"([^"\\\n]|\\.)*\"     { yylval->str = unescape(yytext + 1, (int)yyleng - 2, yylloc); return STRING; }
 \"([^"\\\n]|\\.)*       {

@@ -13,6 +13,9 @@ typedef struct chunk {
 } chunk;
 
 static chunk *chunks;
+static pn_ast *free_nodes;   /* NUMVEC nodes packed into a NUMRUN, ready for reuse */
+static pn_ast **runs;        /* NUMRUN nodes, whose vals are freed at the end */
+static size_t n_runs, cap_runs;
 /* owned strings and item arrays, freed with the nodes */
 static void **owned;
 static size_t n_owned, cap_owned;
@@ -28,6 +31,14 @@ static void own(void *p) {
 }
 
 pn_ast *pn_ast_new(pn_ast_kind kind, pn_loc loc) {
+  if (free_nodes) {
+    pn_ast *n = free_nodes;
+    free_nodes = n->a;
+    memset(n, 0, sizeof *n);
+    n->kind = kind;
+    n->loc = loc;
+    return n;
+  }
   if (!chunks || chunks->used == sizeof chunks->nodes / sizeof chunks->nodes[0]) {
     chunk *c = calloc(1, sizeof *c);
     if (!c) { perror("penumbra"); exit(3); }
@@ -41,6 +52,11 @@ pn_ast *pn_ast_new(pn_ast_kind kind, pn_loc loc) {
 }
 
 void pn_ast_free_all(void) {
+  for (size_t i = 0; i < n_runs; i++) free(runs[i]->vals);
+  free(runs);
+  runs = NULL;
+  n_runs = cap_runs = 0;
+  free_nodes = NULL;
   for (size_t i = 0; i < n_owned; i++) free(owned[i]);
   free(owned);
   owned = NULL;
@@ -53,6 +69,46 @@ void pn_ast_free_all(void) {
 }
 
 pn_ast *pn_ast_list(pn_loc loc) { return pn_ast_new(PN_AST_LIST, loc); }
+
+pn_ast *pn_ast_numvec(const double *v, int dim, pn_loc loc) {
+  pn_ast *n = pn_ast_new(PN_AST_NUMVEC, loc);
+  n->op = dim;
+  for (int i = 0; i < dim; i++) n->v3[i] = v[i];
+  return n;
+}
+
+/* A NUMVEC item joins the NUMRUN at the end of the list (or starts one); its node is reused. */
+pn_ast *pn_ast_push_item(pn_ast *list, pn_ast *item) {
+  if (item->kind == PN_AST_NUMVEC) {
+    pn_ast *run = list->n ? list->items[list->n - 1] : NULL;
+    if (!run || run->kind != PN_AST_NUMRUN || run->op != item->op) {
+      run = pn_ast_new(PN_AST_NUMRUN, item->loc);
+      run->op = item->op;
+      if (n_runs == cap_runs) {
+        cap_runs = cap_runs ? cap_runs * 2 : 64;
+        pn_ast **r = realloc(runs, cap_runs * sizeof *r);
+        if (!r) { perror("penumbra"); exit(3); }
+        runs = r;
+      }
+      runs[n_runs++] = run;
+      pn_ast_push(list, run);
+    }
+    if (run->n == run->cap) {
+      run->cap = run->cap ? run->cap * 2 : 16;
+      double *v = realloc(run->vals, sizeof *v * (size_t)run->cap * (size_t)run->op);
+      if (!v) { perror("penumbra"); exit(3); }
+      run->vals = v;
+    }
+    for (int i = 0; i < run->op; i++) run->vals[run->n * run->op + i] = item->v3[i];
+    run->n++;
+    run->loc = pn_loc_span(run->loc, item->loc);
+    list->loc = pn_loc_span(list->loc, item->loc);
+    item->a = free_nodes;   /* the NUMVEC node is free again */
+    free_nodes = item;
+    return list;
+  }
+  return pn_ast_push(list, item);
+}
 
 pn_ast *pn_ast_push(pn_ast *list, pn_ast *item) {
   if (list->n == list->cap) {
@@ -127,7 +183,7 @@ pn_ast *pn_ast_op(pn_ast_kind kind, int op, pn_ast *a, pn_ast *b, pn_ast *c, pn_
 
 static const char *const kind_names[] = {
   "list", "word", "block", "badblock", "bracket", "number", "string", "ident", "const",
-  "unary", "binary", "ternary", "vector", "call", "macrocall", "member", "index", "color",
+  "unary", "binary", "ternary", "vector", "numvec", "numrun", "call", "macrocall", "member", "index", "color",
   "colortype", "colorcomp", "colorall", "array", "init", "function", "dirvalue", "declare", "undef", "if", "ifdef", "while", "for",
   "switch", "case", "break", "macro", "include", "version", "message", "default",
   "baddirective", "condblock",
@@ -152,6 +208,11 @@ void pn_ast_dump(const pn_ast *node, int depth, void *file) {
   fprintf(f, "%s@%d:%d", kind_names[node->kind], line, col);
   switch (node->kind) {
   case PN_AST_NUMBER: fprintf(f, " %.17g", node->num); break;
+  case PN_AST_NUMVEC:
+    for (int i = 0; i < node->op; i++) fprintf(f, "%s%.17g", i ? "," : " <", node->v3[i]);
+    fputc('>', f);
+    break;
+  case PN_AST_NUMRUN: fprintf(f, " %d vectors of %d", node->n, node->op); break;
   case PN_AST_STRING: fprintf(f, " \"%s\"", node->str); break;
   case PN_AST_UNARY: case PN_AST_BINARY: dump_op(f, node->op); break;
   case PN_AST_DECLARE: case PN_AST_IFDEF: case PN_AST_CASE: case PN_AST_MESSAGE:
@@ -161,6 +222,7 @@ void pn_ast_dump(const pn_ast *node, int depth, void *file) {
   if (node->kw) fprintf(f, " %s", pn_keyword_name(node->kw));
   if (node->str && node->kind != PN_AST_STRING) fprintf(f, " %s", node->str);
   fputc('\n', f);
+  if (node->kind == PN_AST_NUMVEC || node->kind == PN_AST_NUMRUN) return;
   for (int i = 0; i < node->n; i++) pn_ast_dump(node->items[i], depth + 1, f);
   if (node->a) pn_ast_dump(node->a, depth + 1, f);
   if (node->b) pn_ast_dump(node->b, depth + 1, f);

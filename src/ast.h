@@ -26,6 +26,9 @@ typedef enum pn_ast_kind {
   PN_AST_BINARY,    /* a op b */
   PN_AST_TERNARY,   /* a ? b : c */
   PN_AST_VECTOR,    /* < a=LIST > */
+  PN_AST_NUMVEC,    /* < numbers >: op=2 or 3 components in v3, read as one token */
+  PN_AST_NUMRUN,    /* consecutive NUMVEC items of a list, packed: n vectors of op components
+                       in vals (how mesh2's million vertices stay small) */
   PN_AST_CALL,      /* kw ( a=LIST ): built-in function */
   PN_AST_MACROCALL, /* str ( a=LIST ) */
   PN_AST_MEMBER,    /* a . str */
@@ -68,9 +71,13 @@ struct pn_ast {
   pn_loc loc;        /* bytes of the source this node covers */
   double num;        /* NUMBER */
   char *str;         /* STRING, IDENT, names */
-  pn_ast *a, *b, *c; /* children */
+  union {
+    struct { pn_ast *a, *b, *c; };  /* children */
+    double v3[3];      /* NUMVEC: the components */
+  };
   pn_ast **items;    /* LIST: its items */
-  int n, cap;        /* LIST: count and capacity */
+  int n, cap;        /* LIST, NUMRUN: count and capacity */
+  double *vals;      /* NUMRUN: n * op values */
 };
 
 /* Constructors: the parser's actions are one call each. Nodes live in an arena freed by
@@ -78,10 +85,13 @@ struct pn_ast {
 pn_ast *pn_ast_new(pn_ast_kind kind, pn_loc loc);
 pn_ast *pn_ast_list(pn_loc loc);
 pn_ast *pn_ast_push(pn_ast *list, pn_ast *item);   /* returns list, widened to cover item */
+pn_ast *pn_ast_push_item(pn_ast *list, pn_ast *item);  /* the same for block items: runs of
+                                                          plain-number vectors are packed */
 pn_ast *pn_ast_word(pn_kw kw, pn_loc loc);
 pn_ast *pn_ast_block(pn_kw kw, pn_ast *items, pn_loc loc);
 pn_ast *pn_ast_named(pn_ast_kind kind, char *str, pn_ast *a, pn_ast *b, pn_loc loc);
 pn_ast *pn_ast_number(double v, pn_loc loc);
+pn_ast *pn_ast_numvec(const double *v, int dim, pn_loc loc);
 pn_ast *pn_ast_param(const char *keyword, pn_loc loc);  /* a parameter named like x, y, z */
 pn_ast *pn_ast_string(pn_ast_kind kind, char *s, pn_loc loc);
 pn_ast *pn_ast_kwnode(pn_ast_kind kind, pn_kw kw, pn_ast *a, pn_ast *b, pn_loc loc);

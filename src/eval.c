@@ -171,6 +171,7 @@ struct pn_frame {
   const pn_ast *node;   /* WHILE / FOR: the loop directive */
   double for_end, for_step;
   long iterations;
+  int sub;              /* within a NUMRUN item: the next vector */
 };
 
 static void push_frame(pn_cursor *c, frame_kind kind, const pn_ast *list, const pn_ast *node) {
@@ -478,7 +479,15 @@ pn_item pn_cursor_next(pn_cursor *c) {
     }
     pn_frame *f = &c->frames[c->n_frames - 1];
     if (f->index >= f->list->n) { frame_end(c); continue; }
-    const pn_ast *node = f->list->items[f->index++];
+    const pn_ast *node = f->list->items[f->index];
+    if (node->kind == PN_AST_NUMRUN) {   /* one packed vector after the other */
+      it.kind = PN_ITEM_VALUE;
+      it.val = pn_value_vector(node->op, node->vals + (size_t)f->sub * (size_t)node->op);
+      it.loc = node->loc;
+      if (++f->sub == node->n) { f->sub = 0; f->index++; }
+      return it;
+    }
+    f->index++;
     it.node = node;
     it.loc = node->loc;
     it.kw = node->kw;

@@ -402,6 +402,7 @@ pn_value pn_eval_expr(pn_eval *ev, const pn_ast *node) {
     return pn_eval_expr(ev, pn_value_truth(ev, &c, node->a->loc) ? node->b : node->c);
   }
   case PN_AST_VECTOR: return vector_literal(ev, node);
+  case PN_AST_NUMVEC: return pn_value_vector(node->op, node->v3);
   case PN_AST_CALL: return pn_eval_call(ev, node);
   case PN_AST_MACROCALL: return pn_eval_macro_value(ev, node);
   case PN_AST_MEMBER: return member(ev, node);
