@@ -41,7 +41,8 @@ SHADING = \
 SAMPLING = \
 	src/camera.c src/camera.h src/sampler.c src/sampler.h \
 	src/render.c src/render.h src/progress.c src/progress.h \
-	src/motion.c src/motion.h
+	src/motion.c src/motion.h src/film.c src/film.h src/filter.c src/filter.h \
+	src/light_sample.c src/light_sample.h src/gloss.c src/gloss.h
 
 # --- images in and out
 IMAGE = \

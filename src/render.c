@@ -1,5 +1,8 @@
-/* render.c — the tile scheduler: a pthreads pool taking tiles from a shared counter, each
- * pixel averaged over the sampler's samples; the main thread drives the progress display. */
+/* render.c — the tile scheduler: a pthreads pool taking tiles from a shared counter; each
+ * pixel takes its camera samples (fixed or adaptive, each one point in every dimension: pixel,
+ * lens, time, then per bounce lights and gloss), averaged or splatted through the pixel filter
+ * into the film; the main thread drives the progress display. Also the sampling plan: how
+ * many samples the options and the scene's effects ask for. */
 #include <pthread.h>
 #include <stdatomic.h>
 #include <stdlib.h>
@@ -7,6 +10,10 @@
 #include <time.h>
 #include <unistd.h>
 #include "camera.h"
+#include "film.h"
+#include "filter.h"
+#include "light_sample.h"
+#include "motion.h"
 #include "progress.h"
 #include "render.h"
 #include "sampler.h"
@@ -20,6 +27,8 @@ typedef struct job {
   const pn_render_scene *rs;
   pn_camera_rig cam;
   const pn_sampler *sampler;
+  pn_render_plan plan;             /* counts, jitter, adaptive tolerance */
+  pn_film *film;                   /* NULL: the 1-pixel box, each pixel its samples' mean */
   pn_image *out;
   int tile, tiles_x, n_tiles;
   atomic_int next_tile;            /* the queue: index of the next tile to take */
@@ -36,30 +45,231 @@ typedef struct worker {
   atomic_uint_fast64_t rays_seen;  /* its ray count, published once per tile for progress */
 } worker;
 
+/* ---- the sampling plan */
+
+#define EFFECT_SAMPLES 16     /* samples for an effect that names no count of its own */
+#define DEFAULT_MIN_SPP 4
+
+static bool finish_blurs(const pn_texture *t) {
+  for (; t; t = t->layer)
+    if (t->finish && (t->finish->blur_reflect > 0.0 || t->finish->blur_refract > 0.0)) return true;
+  return false;
+}
+
+/* Samples the objects' effects need: motion, glossy finishes (0: none). */
+static uint32_t object_effects(pn_object *const *objs, size_t n, int depth) {
+  uint32_t need = 0;
+  for (size_t i = 0; i < n && depth < 64; i++) {
+    const pn_object *o = objs[i];
+    if (!pn_motion_is_static(o->motion) || finish_blurs(o->texture)) need = EFFECT_SAMPLES;
+    if (o->light && pn_light_is_area(o->light)) {
+      uint32_t k = (uint32_t)(o->light->size1 > 0 ? o->light->size1 : 1) *
+                   (uint32_t)(o->light->size2 > 0 ? o->light->size2 : 1);
+      if (k > need) need = k;
+    }
+    uint32_t c = object_effects(o->children, (size_t)o->n_children, depth + 1);
+    if (c > need) need = c;
+  }
+  return need;
+}
+
+/* Samples the scene's effects need (0: no distributed effect), and the camera's adaptive
+ * focal blur settings. */
+static uint32_t scene_effects(const pn_scene *sc, uint32_t *min_blur) {
+  uint32_t need = object_effects(sc->objects, sc->n_objects, 0);
+  const pn_camera *cam = &sc->camera;
+  *min_blur = 0;
+  if (cam->aperture > 0.0) {
+    uint32_t k = cam->blur_samples_max > 0 ? (uint32_t)cam->blur_samples_max : EFFECT_SAMPLES;
+    if (k > need) need = k;
+    if (cam->blur_samples_min > 0 && cam->blur_samples_min < cam->blur_samples_max)
+      *min_blur = (uint32_t)cam->blur_samples_min;
+  }
+  if (!pn_motion_is_static(cam->motion) && need < EFFECT_SAMPLES) need = EFFECT_SAMPLES;
+  for (size_t i = 0; i < sc->n_lights; i++) {
+    const pn_light *L = sc->lights[i];
+    if (!pn_motion_is_static(L->motion) && need < EFFECT_SAMPLES) need = EFFECT_SAMPLES;
+    if (!pn_light_is_area(L)) continue;
+    uint32_t k = (uint32_t)(L->size1 > 0 ? L->size1 : 1) * (uint32_t)(L->size2 > 0 ? L->size2 : 1);
+    if (k < 4 && L->jitter) k = EFFECT_SAMPLES;
+    if (k > need) need = k;
+  }
+  return need;
+}
+
+/* The standard normal quantile (Acklam's rational approximation, |error| < 1.2e-9 after one
+ * Newton step is not needed at this use). */
+static double normal_quantile(double p) {
+  static const double a[] = {-3.969683028665376e+01, 2.209460984245205e+02, -2.759285104469687e+02,
+                             1.383577518672690e+02, -3.066479806614716e+01, 2.506628277459239e+00};
+  static const double b[] = {-5.447609879822406e+01, 1.615858368580409e+02, -1.556989798598866e+02,
+                             6.680131188771972e+01, -1.328068155288572e+01};
+  static const double c[] = {-7.784894002430293e-03, -3.223964580411365e-01, -2.400758277161838e+00,
+                             -2.549732539343734e+00, 4.374664141464968e+00, 2.938163982698783e+00};
+  static const double d[] = {7.784695709041462e-03, 3.224671290700398e-01, 2.445134137142996e+00,
+                             3.754408661907416e+00};
+  if (p <= 0.0) p = 1e-12;
+  if (p >= 1.0) p = 1.0 - 1e-12;
+  if (p < 0.02425 || p > 0.97575) {
+    double q = sqrt(-2 * log(p < 0.5 ? p : 1.0 - p));
+    double x = (((((c[0] * q + c[1]) * q + c[2]) * q + c[3]) * q + c[4]) * q + c[5]) /
+               ((((d[0] * q + d[1]) * q + d[2]) * q + d[3]) * q + 1);
+    return p < 0.5 ? x : -x;
+  }
+  double q = p - 0.5, r = q * q;
+  return (((((a[0] * r + a[1]) * r + a[2]) * r + a[3]) * r + a[4]) * r + a[5]) * q /
+         (((((b[0] * r + b[1]) * r + b[2]) * r + b[3]) * r + b[4]) * r + 1);
+}
+
+static uint32_t pow4(int n) {
+  uint32_t v = 1;
+  for (int i = 0; i < n && v < (1u << 20); i++) v *= 4;
+  return v;
+}
+
+/* The adaptive part of the plan: +A/--max-samples, else the scene's samples MIN, MAX, else the
+ * camera's blur_samples MIN, MAX. */
+static void plan_counts(const pn_scene *sc, const pn_render_opts *o, uint32_t effects,
+                        uint32_t min_blur, pn_render_plan *p) {
+  const pn_globals *g = &sc->globals;
+  double conf = o->aa_confidence > 0.0 ? o->aa_confidence : 0.9;
+  p->tolerance = o->aa_threshold > 0.0 ? o->aa_threshold : 0.3;
+  if (o->spp > 0) {                                   /* --samples N: fixed */
+    p->min_spp = p->max_spp = o->spp;
+  } else if (o->antialias || o->max_spp > 0) {        /* +A or --max-samples: adaptive */
+    p->max_spp = o->max_spp > 0 ? o->max_spp : pow4(o->aa_depth > 0 ? o->aa_depth : 3);
+    p->min_spp = o->min_spp > 0 ? o->min_spp : DEFAULT_MIN_SPP;
+  } else if (g->samples_max > 0) {                    /* global_settings { samples [MIN,] MAX } */
+    p->max_spp = (uint32_t)g->samples_max;
+    p->min_spp = g->samples_min > 0 ? (uint32_t)g->samples_min : p->max_spp;
+  } else {                                            /* the effects' own counts */
+    p->max_spp = effects > 0 ? effects : 1;
+    p->min_spp = min_blur > 0 ? min_blur : p->max_spp;
+    if (min_blur > 0) {
+      conf = sc->camera.confidence;
+      p->tolerance = sc->camera.variance > 0.0 ? sc->camera.variance : 1.0 / 128.0;
+    }
+  }
+  if (o->min_spp > 0 && o->spp == 0) p->min_spp = o->min_spp;
+  if (p->min_spp > p->max_spp) p->min_spp = p->max_spp;
+  if (p->min_spp == 0) p->min_spp = 1;
+  if (conf <= 0.0 || conf >= 1.0) conf = 0.9;
+  p->z = normal_quantile(0.5 * (1.0 + conf));
+}
+
+bool pn_render_plan_make(const pn_scene *sc, const pn_render_opts *o, pn_render_plan *p,
+                         const char **why) {
+  memset(p, 0, sizeof *p);
+  uint32_t min_blur;
+  uint32_t effects = scene_effects(sc, &min_blur);
+  const pn_globals *g = &sc->globals;
+  bool aa = o->spp > 1 || o->antialias || o->max_spp > 1 || g->samples_max > 1;
+  static const char *const names[] = {NULL, "sobol", "stratified", "random"};
+  const char *name = o->sampler;
+  if (!name && g->sampler != PN_SAMPLER_DEFAULT) name = names[g->sampler];
+  if (name && strcmp(name, "center") == 0) aa = false, effects = 0;
+  p->sampling = aa || effects > 0;
+  p->jitter = aa;
+  p->sampler = p->sampling ? (name ? name : "sobol") : "center";
+  if (!pn_sampler_known(p->sampler) || (name && !pn_sampler_known(name))) {
+    *why = "unknown sampler";
+    return false;
+  }
+  p->filter_kind = g->pixel_filter;
+  p->filter_width = g->filter_width;
+  if (o->filter) {
+    pn_filter_kind k;
+    if (!pn_filter_parse(o->filter, &k, &p->filter_width)) {
+      *why = "unknown pixel filter";
+      return false;
+    }
+    p->filter_kind = k;
+  }
+  if (p->sampling) plan_counts(sc, o, effects, min_blur, p);
+  else p->min_spp = p->max_spp = 1;
+  return true;
+}
+
+/* Running statistics of one pixel's samples (Welford), per channel. */
+typedef struct pixel_stats {
+  double mean[3], m2[3];
+  uint32_t n;
+} pixel_stats;
+
+static void stats_add(pixel_stats *ps, pn_rgb c) {
+  double v[3] = {c.r, c.g, c.b};
+  ps->n++;
+  for (int k = 0; k < 3; k++) {
+    double d = v[k] - ps->mean[k];
+    ps->mean[k] += d / ps->n;
+    ps->m2[k] += d * (v[k] - ps->mean[k]);
+  }
+}
+
+/* Whether the confidence interval of the pixel's mean is within the tolerance on every
+ * channel. */
+static bool stats_converged(const pixel_stats *ps, const pn_render_plan *p) {
+  if (ps->n < 2) return false;
+  for (int k = 0; k < 3; k++) {
+    double var = ps->m2[k] / (ps->n - 1);
+    if (p->z * sqrt(var / ps->n) > p->tolerance) return false;
+  }
+  return true;
+}
+
+/* One camera sample of pixel (x, y): its film position and colour. */
+static pn_rgb camera_sample(job *jb, pn_shade_ctx *ctx, int x, int y, uint32_t s, double *sx,
+                            double *sy) {
+  const pn_sampler *smp = jb->sampler;
+  uint32_t px = (uint32_t)x, py = (uint32_t)y;
+  ctx->sample = s;
+  double ox = 0.5, oy = 0.5;
+  if (jb->plan.jitter) {
+    ox = pn_sampler_get(smp, px, py, s, PN_DIM_PIXEL_X);
+    oy = pn_sampler_get(smp, px, py, s, PN_DIM_PIXEL_Y);
+  }
+  *sx = x + ox;
+  *sy = y + oy;
+  double time = pn_camera_sample_time(&jb->rs->scene->camera, smp, px, py, s);
+  pn_ray ray;
+  if (jb->cam.lens_radius > 0.0)
+    ray = pn_camera_ray_lens(&jb->cam, *sx, *sy, pn_sampler_get(smp, px, py, s, PN_DIM_LENS_U),
+                             pn_sampler_get(smp, px, py, s, PN_DIM_LENS_V), time);
+  else
+    ray = pn_camera_ray(&jb->cam, *sx, *sy, time);
+  return pn_shade_ray(jb->rs, &ray, ctx);
+}
+
 static void render_tile(job *jb, pn_shade_ctx *ctx, int index) {
   int x0 = (index % jb->tiles_x) * jb->tile, y0 = (index / jb->tiles_x) * jb->tile;
   int x1 = x0 + jb->tile < jb->out->width ? x0 + jb->tile : jb->out->width;
   int y1 = y0 + jb->tile < jb->out->height ? y0 + jb->tile : jb->out->height;
-  const pn_sampler *smp = jb->sampler;
-  double inv_spp = 1.0 / smp->spp;
+  const pn_render_plan *p = &jb->plan;
   for (int y = y0; y < y1; y++) {
     for (int x = x0; x < x1; x++) {
-      uint32_t px = (uint32_t)x, py = (uint32_t)y;
       pn_rgb sum = pn_rgb_make(0, 0, 0);
-      ctx->px = px;
-      ctx->py = py;
-      for (uint32_t s = 0; s < smp->spp; s++) {
-        ctx->sample = s;
-        double sx = x + pn_sampler_get(smp, px, py, s, PN_DIM_PIXEL_X);
-        double sy = y + pn_sampler_get(smp, px, py, s, PN_DIM_PIXEL_Y);
-        double time = pn_sampler_get(smp, px, py, s, PN_DIM_TIME);
-        pn_ray ray = pn_camera_ray(&jb->cam, sx, sy, time);
-        sum = pn_rgb_add(sum, pn_shade_ray(jb->rs, &ray, ctx));
+      pixel_stats ps;
+      memset(&ps, 0, sizeof ps);
+      ctx->px = (uint32_t)x;
+      ctx->py = (uint32_t)y;
+      uint32_t n = 0;
+      while (n < p->max_spp) {
+        double sx, sy;
+        pn_rgb c = camera_sample(jb, ctx, x, y, n, &sx, &sy);
+        n++;
+        if (jb->film) pn_film_splat(jb->film, sx, sy, c);
+        else sum = pn_rgb_add(sum, c);
+        if (p->min_spp < p->max_spp) {
+          stats_add(&ps, c);
+          if (n >= p->min_spp && stats_converged(&ps, p)) break;
+        }
       }
+      if (jb->film) continue;
+      double inv = 1.0 / n;
       float *o = &jb->out->rgba[((size_t)y * (size_t)jb->out->width + (size_t)x) * 4];
-      o[0] = (float)(sum.r * inv_spp);
-      o[1] = (float)(sum.g * inv_spp);
-      o[2] = (float)(sum.b * inv_spp);
+      o[0] = (float)(sum.r * inv);
+      o[1] = (float)(sum.g * inv);
+      o[2] = (float)(sum.b * inv);
       o[3] = 1.0f;
     }
   }
@@ -175,40 +385,50 @@ static void fill_stats(pn_render_stats *st, const worker *w, int n, const job *j
   st->wall_seconds = seconds;
   st->rays_per_second = seconds > 0.0 ? (double)st->total_rays / seconds : 0.0;
   st->pixels = (uint64_t)jb->out->width * (uint64_t)jb->out->height;
-  st->spp = jb->sampler->spp;
-  st->samples = st->pixels * st->spp;
+  st->spp = jb->plan.max_spp;
+  st->min_spp = jb->plan.min_spp;
+  st->samples = st->camera_rays;
   st->threads = n;
   st->tiles = jb->n_tiles;
 }
 
-/* Render with a prepared scene and sampler. */
-static int run(const pn_render_scene *rs, const pn_sampler *smp, const pn_render_opts *o,
-               pn_image *out, pn_render_stats *stats, double start) {
+/* Render with a prepared scene, sampler and plan. */
+static int run(const pn_render_scene *rs, const pn_sampler *smp, const pn_render_plan *plan,
+               const pn_render_opts *o, pn_image *out, pn_render_stats *stats, double start) {
   job jb;
   int tile = o->tile_size > 0 ? o->tile_size : DEFAULT_TILE;
   if (job_init(&jb, rs, smp, out, tile) != 0) return PN_RENDER_ENOMEM;
+  jb.plan = *plan;
+  pn_filter filter;
+  pn_film film;
+  pn_filter_make(&filter, (pn_filter_kind)plan->filter_kind, plan->filter_width);
+  if (!pn_filter_is_pixel_box(&filter)) {
+    if (pn_film_init(&film, out->width, out->height, &filter) != 0) {
+      job_destroy(&jb);
+      return PN_RENDER_ENOMEM;
+    }
+    jb.film = &film;
+  }
   int n = thread_count(o, jb.n_tiles);
   worker *w = calloc((size_t)n, sizeof *w);
-  if (!w) {
-    job_destroy(&jb);
-    return PN_RENDER_ENOMEM;
+  int started = 0;
+  if (w) {
+    pn_progress prog;
+    pn_progress_begin(&prog, o->progress, o->quiet,
+                      (uint64_t)out->width * (uint64_t)out->height);
+    started = start_workers(&jb, w, n);
+    if (started > 0) {
+      wait_workers(&jb, w, started, &prog);
+      if (jb.film) pn_film_resolve(jb.film, out);
+      double seconds = pn_progress_now() - start;
+      pn_progress_end(&prog, atomic_load(&jb.pixels_done), rays_so_far(w, started));
+      if (stats) fill_stats(stats, w, started, &jb, seconds);
+    }
   }
-  pn_progress prog;
-  pn_progress_begin(&prog, o->progress, o->quiet,
-                    (uint64_t)out->width * (uint64_t)out->height);
-  int started = start_workers(&jb, w, n);
-  if (started == 0) {
-    free(w);
-    job_destroy(&jb);
-    return PN_RENDER_ETHREAD;
-  }
-  wait_workers(&jb, w, started, &prog);
-  double seconds = pn_progress_now() - start;
-  pn_progress_end(&prog, atomic_load(&jb.pixels_done), rays_so_far(w, started));
-  if (stats) fill_stats(stats, w, started, &jb, seconds);
   free(w);
+  if (jb.film) pn_film_free(jb.film);
   job_destroy(&jb);
-  return PN_RENDER_OK;
+  return !w ? PN_RENDER_ENOMEM : started == 0 ? PN_RENDER_ETHREAD : PN_RENDER_OK;
 }
 
 void pn_render_opts_init(pn_render_opts *opts) { memset(opts, 0, sizeof *opts); }
@@ -222,15 +442,19 @@ int pn_render(const pn_scene *scene, const pn_render_opts *opts, pn_image *out,
     opts = &defaults;
   }
   if (!scene || !out || !out->rgba || out->width <= 0 || out->height <= 0) return PN_RENDER_EARG;
-  pn_sampler *smp = pn_sampler_new(opts->sampler ? opts->sampler : "center", opts->spp,
-                                   opts->seed);
+  pn_render_plan plan;
+  const char *why = NULL;
+  if (!pn_render_plan_make(scene, opts, &plan, &why))
+    return why && strstr(why, "filter") ? PN_RENDER_EFILTER : PN_RENDER_ESAMPLER;
+  pn_sampler *smp = pn_sampler_new(plan.sampler, plan.max_spp, opts->seed);
   if (!smp) return PN_RENDER_ESAMPLER;   /* (or no memory for a few bytes) */
+  if (smp->spp < plan.max_spp) plan.min_spp = plan.max_spp = smp->spp;
   pn_render_scene rs;
   if (pn_render_scene_init(&rs, scene) != 0) {
     pn_sampler_free(smp);
     return PN_RENDER_ENOMEM;
   }
-  int err = run(&rs, smp, opts, out, stats, start);
+  int err = run(&rs, smp, &plan, opts, out, stats, start);
   pn_render_scene_free(&rs);
   pn_sampler_free(smp);
   return err;
@@ -243,6 +467,7 @@ const char *pn_render_strerror(int err) {
   case PN_RENDER_ESAMPLER: return "unknown sampler";
   case PN_RENDER_ETHREAD: return "cannot start a worker thread";
   case PN_RENDER_EARG: return "bad render arguments";
+  case PN_RENDER_EFILTER: return "unknown pixel filter";
   }
   return "unknown error";
 }
@@ -274,7 +499,12 @@ void pn_render_stats_print(const pn_render_stats *st, FILE *f) {
   }
   fprintf(f, "Render time:  %15.3f s%s  (%d thread%s, %d tiles)\n", st->wall_seconds, t,
           st->threads, st->threads == 1 ? "" : "s", st->tiles);
-  fprintf(f, "Pixels:       %15s  (%s samples, %u per pixel)\n", a, b, (unsigned)st->spp);
+  if (st->min_spp > 0 && st->min_spp < st->spp)
+    fprintf(f, "Pixels:       %15s  (%s samples, %.2f per pixel, adaptive %u..%u)\n", a, b,
+            st->pixels ? (double)st->samples / (double)st->pixels : 0.0, (unsigned)st->min_spp,
+            (unsigned)st->spp);
+  else
+    fprintf(f, "Pixels:       %15s  (%s samples, %u per pixel)\n", a, b, (unsigned)st->spp);
   fprintf(f, "Camera rays:  %15s\n", c);
   fprintf(f, "Shadow rays:  %15s\n", d);
   fprintf(f, "Total rays:   %15s  (%.3f Mrays/s)\n", e, st->rays_per_second * 1e-6);

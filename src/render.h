@@ -16,12 +16,38 @@
 typedef struct pn_render_opts {
   int threads;            /* worker threads; 0 = one per online CPU */
   int tile_size;          /* edge of the square tiles in pixels; 0 = 32 */
-  const char *sampler;    /* sampler name ("center", "random"); NULL = "center" */
-  uint32_t spp;           /* samples per pixel; 0 = 1 (the center sampler always takes 1) */
+  const char *sampler;    /* "center", "random", "stratified", "sobol"; NULL = the scene's
+                             global_settings sampler, else sobol when sampling, else center */
+  uint32_t spp;           /* --samples: a fixed count per pixel (anti-aliasing on); 0 = from
+                             the scene (the center sampler always takes 1) */
+  uint32_t min_spp;       /* --min-samples: adaptive sampling's minimum; 0 = 4 */
+  uint32_t max_spp;       /* --max-samples: adaptive sampling's maximum (on when > min); 0 =
+                             4^depth with +R depth (default 3: 64) */
   uint32_t seed;          /* sampler seed */
+  bool antialias;         /* +A: adaptive anti-aliasing (POV-Ray 3.8's +AM3 semantics) */
+  double aa_threshold;    /* +A0.n: half-width of the confidence interval tolerated; 0 = 0.3 */
+  double aa_confidence;   /* +AC: confidence of that interval; 0 = 0.9 */
+  int aa_depth;           /* +R: max samples 4^depth; 0 = 3 */
+  const char *filter;     /* --filter NAME[:WIDTH]; NULL = the scene's pixel_filter, else box 1 */
   bool quiet;             /* no progress display */
   FILE *progress;         /* where progress goes; NULL = stderr */
 } pn_render_opts;
+
+/* How a scene is sampled, worked out from the options and the scene (pn_render_plan). */
+typedef struct pn_render_plan {
+  const char *sampler;    /* sampler name */
+  bool sampling;          /* false: one ray through each pixel centre, as before any DRT */
+  bool jitter;            /* anti-aliasing: pixel offsets from the sampler, else the centre */
+  uint32_t min_spp, max_spp;  /* equal: a fixed count */
+  double tolerance;       /* adaptive: stop when z·σ/√n <= tolerance on every channel */
+  double z;               /* the normal quantile of the confidence */
+  int filter_kind;        /* pn_filter_kind */
+  double filter_width;    /* 0: the filter's default */
+} pn_render_plan;
+
+/* The plan for scene under opts; false with *why set for a bad filter or sampler name. */
+bool pn_render_plan_make(const pn_scene *scene, const pn_render_opts *opts,
+                         pn_render_plan *plan, const char **why);
 
 typedef struct pn_render_stats {
   double wall_seconds;      /* from the start of pn_render to the last pixel */
@@ -30,8 +56,9 @@ typedef struct pn_render_stats {
   uint64_t total_rays;      /* all rays */
   double rays_per_second;   /* total_rays / wall_seconds */
   uint64_t pixels;          /* pixels rendered */
-  uint64_t samples;         /* camera samples (pixels * spp) */
-  uint32_t spp;             /* samples per pixel used */
+  uint64_t samples;         /* camera samples (all pixels) */
+  uint32_t spp;             /* most samples per pixel allowed */
+  uint32_t min_spp;         /* fewest samples per pixel (equal to spp: fixed count) */
   int threads;              /* worker threads used */
   int tiles;                /* tiles the image was split into */
 } pn_render_stats;
@@ -42,7 +69,8 @@ enum {
   PN_RENDER_ENOMEM = -1,    /* out of memory */
   PN_RENDER_ESAMPLER = -2,  /* unknown sampler name */
   PN_RENDER_ETHREAD = -3,   /* no worker thread could be started */
-  PN_RENDER_EARG = -4       /* bad arguments (no image, size 0...) */
+  PN_RENDER_EARG = -4,      /* bad arguments (no image, size 0...) */
+  PN_RENDER_EFILTER = -5    /* unknown pixel filter */
 };
 
 void pn_render_opts_init(pn_render_opts *opts);   /* the defaults above (all zero / NULL) */

@@ -1,4 +1,5 @@
-/* sampler.c — the "center" and "random" samplers. */
+/* sampler.c — the samplers: "center", "random", "stratified" (Cook's jittered strata) and
+ * "sobol" (Owen-scrambled Sobol', hash-based as in Burley 2020). See sampler.h. */
 #include <stdlib.h>
 #include <string.h>
 #include "sampler.h"
@@ -31,9 +32,101 @@ static double random_get(const pn_sampler *s, uint32_t px, uint32_t py, uint32_t
   return (double)(pn_sampler_hash(px, py, sample, dim, s->seed) >> 11) * 0x1.0p-53;
 }
 
+/* ---- stratified: a jittered grid per pair of dimensions */
+
+/* A hashed permutation of 0..n-1 (Kensler 2013, "Correlated multi-jittered sampling"): a pure
+ * function of (i, n, key), bijective on 0..n-1. */
+static uint32_t permute(uint32_t i, uint32_t n, uint32_t key) {
+  uint32_t w = n - 1;
+  w |= w >> 1; w |= w >> 2; w |= w >> 4; w |= w >> 8; w |= w >> 16;
+  do {
+    i ^= key; i *= 0xe170893du;
+    i ^= key >> 16; i ^= (i & w) >> 4;
+    i ^= key >> 8; i *= 0x0929eb3fu;
+    i ^= key >> 23; i ^= (i & w) >> 1;
+    i *= 1 | key >> 27; i *= 0x6935fa69u;
+    i ^= (i & w) >> 11; i *= 0x74dcb303u;
+    i ^= (i & w) >> 2; i *= 0x9e501cc3u;
+    i ^= (i & w) >> 2; i *= 0xc860a3dfu;
+    i &= w; i ^= i >> 5;
+  } while (i >= n);
+  return (i + key) % n;
+}
+
+static double unit53(uint64_t h) { return (double)(h >> 11) * 0x1.0p-53; }
+
+static double stratified_get(const pn_sampler *s, uint32_t px, uint32_t py, uint32_t sample,
+                             uint32_t dim) {
+  uint32_t g = s->grid, pair = dim >> 1;
+  if (sample >= g * g)   /* beyond the grid (adaptive sampling past spp): plain random */
+    return unit53(pn_sampler_hash(px, py, sample, dim, s->seed));
+  uint32_t key = (uint32_t)pn_sampler_hash(px, py, pair, 0xa5a5a5a5u, s->seed);
+  uint32_t cell = permute(sample, g * g, key);
+  uint32_t c = (dim & 1) ? cell / g : cell % g;
+  double j = unit53(pn_sampler_hash(px, py, sample, dim, s->seed ^ 0x5bd1e995u));
+  double v = (c + j) / g;
+  return v < 1.0 ? v : 0x1.fffffffffffffp-1;
+}
+
+/* ---- Owen-scrambled Sobol' (Burley 2020, "Practical hash-based Owen scrambling") */
+
+static uint32_t reverse_bits(uint32_t x) {
+  x = ((x >> 1) & 0x55555555u) | ((x & 0x55555555u) << 1);
+  x = ((x >> 2) & 0x33333333u) | ((x & 0x33333333u) << 2);
+  x = ((x >> 4) & 0x0f0f0f0fu) | ((x & 0x0f0f0f0fu) << 4);
+  x = ((x >> 8) & 0x00ff00ffu) | ((x & 0x00ff00ffu) << 8);
+  return (x >> 16) | (x << 16);
+}
+
+/* A hash where each bit depends only on the bits below it (Laine–Karras style, with Burley's
+ * constants): applied to reversed bits it is a nested uniform (Owen) scramble. */
+static uint32_t lk_hash(uint32_t x, uint32_t seed) {
+  x += seed;
+  x ^= x * 0x6c50b47cu;
+  x ^= x * 0xb82f1e52u;
+  x ^= x * 0xc7afe638u;
+  x ^= x * 0x8d22f6e6u;
+  return x;
+}
+
+static uint32_t owen_scramble(uint32_t x, uint32_t seed) {
+  return reverse_bits(lk_hash(reverse_bits(x), seed));
+}
+
+/* The first two Sobol' dimensions: van der Corput (bit reversal) and the one whose generator
+ * matrix is Pascal's triangle mod 2 (v_k = v_{k-1} ^ v_{k-1} >> 1). */
+static uint32_t sobol2(uint32_t i, int d) {
+  if (d == 0) return reverse_bits(i);
+  uint32_t r = 0, v = 0x80000000u;
+  for (; i; i >>= 1, v ^= v >> 1)
+    if (i & 1) r ^= v;
+  return r;
+}
+
+static double sobol_get(const pn_sampler *s, uint32_t px, uint32_t py, uint32_t sample,
+                        uint32_t dim) {
+  uint32_t pair = dim >> 1;
+  uint32_t ikey = (uint32_t)pn_sampler_hash(px, py, pair, 0x68bc21ebu, s->seed);
+  uint32_t vkey = (uint32_t)pn_sampler_hash(px, py, dim, 0x02e5be93u, s->seed);
+  uint32_t idx = owen_scramble(sample, ikey);
+  uint32_t x = owen_scramble(sobol2(idx, (int)(dim & 1)), vkey);
+  /* 32 scrambled bits, plus 21 random low bits so that values are not on a 2^-32 lattice */
+  uint64_t lo = pn_sampler_hash(px, py, sample, dim, s->seed) >> 43;
+  return ((double)x * 0x1.0p-32) + (double)lo * 0x1.0p-53;
+}
+
 static const pn_sampler_ops center_ops = {"center", center_get};
 static const pn_sampler_ops random_ops = {"random", random_get};
-static const pn_sampler_ops *const kinds[] = {&center_ops, &random_ops};
+static const pn_sampler_ops stratified_ops = {"stratified", stratified_get};
+static const pn_sampler_ops sobol_ops = {"sobol", sobol_get};
+static const pn_sampler_ops *const kinds[] = {&center_ops, &random_ops, &stratified_ops,
+                                              &sobol_ops};
+
+int pn_sampler_known(const char *name) {
+  for (size_t i = 0; name && i < sizeof kinds / sizeof kinds[0]; i++)
+    if (strcmp(kinds[i]->name, name) == 0) return 1;
+  return 0;
+}
 
 pn_sampler *pn_sampler_new(const char *name, uint32_t spp, uint32_t seed) {
   if (!name) return NULL;
@@ -44,6 +137,8 @@ pn_sampler *pn_sampler_new(const char *name, uint32_t spp, uint32_t seed) {
     s->ops = kinds[i];
     s->spp = kinds[i] == &center_ops || spp == 0 ? 1 : spp;
     s->seed = seed;
+    s->grid = 1;
+    while (s->grid * s->grid < s->spp && s->grid < 65535) s->grid++;
     return s;
   }
   return NULL;

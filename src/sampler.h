@@ -24,7 +24,7 @@ typedef struct pn_sampler pn_sampler;
 
 /* One sampler kind. */
 typedef struct pn_sampler_ops {
-  const char *name;     /* "center", "random" */
+  const char *name;     /* "center", "random", "stratified", "sobol" */
   /* Coordinate dim of sample `sample` of pixel (px, py), in [0, 1). Pure function. */
   double (*get)(const pn_sampler *s, uint32_t px, uint32_t py, uint32_t sample, uint32_t dim);
 } pn_sampler_ops;
@@ -33,11 +33,22 @@ struct pn_sampler {
   const pn_sampler_ops *ops;   /* the kind */
   uint32_t spp;                /* samples per pixel */
   uint32_t seed;               /* decorrelates whole images */
+  uint32_t grid;               /* stratified: cells per axis of a pair's grid, ceil(sqrt(spp)) */
 };
 
-/* A sampler by name: "center" (every coordinate 0.5: one sample at the pixel centre; spp is
- * forced to 1) or "random" (independent uniform values from an integer hash of
- * (px, py, sample, dim, seed)). spp 0 counts as 1. NULL for an unknown name or no memory. */
+/* A sampler by name. spp 0 counts as 1. NULL for an unknown name or no memory.
+ *  "center"      every coordinate 0.5: one sample at the pixel centre (spp forced to 1);
+ *  "random"      independent uniform values from an integer hash of (px, py, sample, dim, seed);
+ *  "stratified"  Cook's jittered strata: dimensions are taken in pairs (0-1, 2-3, …); for a pair
+ *                the spp samples are a jittered g×g grid (g = ceil(sqrt(spp)), the first spp
+ *                cells of a per-pixel, per-pair hashed permutation of the g² cells), so every
+ *                pair is stratified in 2D and each coordinate in 1D when spp = g²; the pairs are
+ *                decorrelated by independent permutations;
+ *  "sobol"       Owen-scrambled Sobol' (Burley 2020): each pair of dimensions is the 2D Sobol'
+ *                (0,2)-sequence with a hashed nested uniform scramble of the sample index
+ *                (per pixel and pair) and of each coordinate (per pixel and dimension): every
+ *                prefix of 2^k samples is stratified in all elementary intervals of each pair.
+ * Values lie in [0, 1). */
 pn_sampler *pn_sampler_new(const char *name, uint32_t spp, uint32_t seed);
 void pn_sampler_free(pn_sampler *s);
 
@@ -45,6 +56,9 @@ static inline double pn_sampler_get(const pn_sampler *s, uint32_t px, uint32_t p
                                     uint32_t sample, uint32_t dim) {
   return s->ops->get(s, px, py, sample, dim);
 }
+
+/* The name of a sampler kind is valid (for option checking). */
+int pn_sampler_known(const char *name);
 
 /* A 64-bit hash of five integers (the random sampler's mixer), for tests and other users. */
 uint64_t pn_sampler_hash(uint32_t px, uint32_t py, uint32_t sample, uint32_t dim, uint32_t seed);
