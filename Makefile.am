@@ -89,7 +89,7 @@ tests_unit_test_shading_SOURCES = tests/unit/test_shading.c tests/unit/check.h
 tests_unit_test_patterns_SOURCES = tests/unit/test_patterns.c tests/unit/check.h
 
 SCRIPT_TESTS = tests/cli.sh tests/parse.sh tests/includes.sh tests/render.sh tests/output.sh \
-	tests/geometry.sh tests/crosscheck.sh
+	tests/geometry.sh tests/crosscheck.sh tests/samples.sh
 TESTS = $(check_PROGRAMS) $(SCRIPT_TESTS)
 TEST_EXTENSIONS = .sh
 SH_LOG_COMPILER = $(SHELL)
@@ -99,7 +99,7 @@ AM_TESTS_ENVIRONMENT = \
 	POVRAY='$(POVRAY)'; top_srcdir='$(abs_top_srcdir)'; \
 	export PENUMBRA PENUMBRA_COMPARE POVRAY top_srcdir;
 
-EXTRA_DIST = grammar/parser.y grammar/scanner.l $(SCRIPT_TESTS) tests/lib.sh tests/lang tests/scenes docs \
+EXTRA_DIST = grammar/parser.y grammar/scanner.l $(SCRIPT_TESTS) tests/lib.sh tests/samples.list tests/lang tests/scenes docs \
 	scenes README.md quickstart .ci/run scripts
 
 # `make bench-parse`: the front end's 1,000,000-triangle mesh2 against POV-Ray (a report)
