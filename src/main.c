@@ -13,6 +13,7 @@
 #include "options.h"
 #include "render.h"
 #include "scene.h"
+#include "shade.h"
 #include "source.h"
 
 enum { EXIT_USAGE = 1, EXIT_SCENE = 2, EXIT_IO = 3 };
@@ -109,6 +110,7 @@ int main(int argc, char **argv) {
   ro.quiet = opt.quiet;
   pn_render_stats stats;
   int rc = 0;
+  if (!opt.quiet) pn_shade_warn_unrendered(&scene);
   if (pn_render(&scene, &ro, img, &stats) != 0) {
     fprintf(stderr, "penumbra: rendering '%s' failed\n", opt.input);
     rc = EXIT_IO;
