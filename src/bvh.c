@@ -1,12 +1,17 @@
 /* bvh.c — building (binned SAH into a binary tree, then collapsed to four children per node)
  * and traversing (SSE slab tests of four boxes, children visited near to far, a separate
  * any-hit path) the 4-wide BVH; plus its triangle-mesh specialisation. */
+#define _DEFAULT_SOURCE 1   /* madvise's MADV_HUGEPAGE */
 #include <float.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 #include "bvh.h"
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
 #if defined(__SSE2__)
+#include <xmmintrin.h>
 #include <emmintrin.h>
 #endif
 
@@ -21,19 +26,38 @@ static inline float maxf(float a, float b) { return a > b ? a : b; }
 
 /* ---- building */
 
-typedef struct rec {          /* a primitive while building */
-  float lo[3], hi[3];         /* box (rounded outwards) */
-  uint32_t id;                /* primitive index */
+/* A primitive while building: its box (rounded outwards), with the primitive's id in the two
+ * spare lanes as exact small floats (lo[3] = id & 0xfff, hi[3] = id >> 12), so that a record is
+ * two SSE vectors and the lanes never hold denormals. 32 bytes. */
+typedef struct rec {
+  _Alignas(16) float lo[4];
+  _Alignas(16) float hi[4];
 } rec;
+
+static inline uint32_t rec_id(const rec *r) {
+  return (uint32_t)r->lo[3] | (uint32_t)r->hi[3] << 12;
+}
+static inline void rec_set_id(rec *r, uint32_t id) {
+  r->lo[3] = (float)(id & 0xfffu);
+  r->hi[3] = (float)(id >> 12);
+}
 
 typedef struct bnode {        /* binary node */
   float lo[3], hi[3];
   uint32_t a, b;              /* inner: children; leaf: first, count | PN_BVH_LEAF */
 } bnode;
 
+/* Bounds of a set of records: boxes and centroids (lo + hi, lane 3 unused). */
+typedef struct bounds {
+  _Alignas(16) float lo[4];
+  _Alignas(16) float hi[4];
+  _Alignas(16) float clo[4];
+  _Alignas(16) float chi[4];
+} bounds;
+
 typedef struct range {        /* a run of records and its bounds */
   size_t first, count;
-  float lo[3], hi[3], clo[3], chi[3];   /* box; bounds of the centroids (lo + hi) */
+  bounds b;
 } range;
 
 typedef struct builder {
@@ -41,22 +65,32 @@ typedef struct builder {
   bnode *nodes;
   size_t n_nodes;
   int max_leaf;
+  float leaf_below;           /* ranges this small (or smaller) always become leaves */
 } builder;
 
-typedef struct bin {
-  float lo[3], hi[3], clo[3], chi[3];
-  size_t n;
-} bin;
-
-static void bin_clear(bin *b) {
-  for (int a = 0; a < 3; a++) {
+static void bounds_clear(bounds *b) {
+  for (int a = 0; a < 4; a++) {
     b->lo[a] = b->clo[a] = INFINITY;
     b->hi[a] = b->chi[a] = -INFINITY;
   }
-  b->n = 0;
 }
 
-static void bin_add_rec(bin *b, const rec *r) {
+#if defined(__SSE2__)
+static inline void bounds_add(bounds *b, const rec *r) {
+  __m128 lo = _mm_load_ps(r->lo), hi = _mm_load_ps(r->hi), c = _mm_add_ps(lo, hi);
+  _mm_store_ps(b->lo, _mm_min_ps(_mm_load_ps(b->lo), lo));
+  _mm_store_ps(b->hi, _mm_max_ps(_mm_load_ps(b->hi), hi));
+  _mm_store_ps(b->clo, _mm_min_ps(_mm_load_ps(b->clo), c));
+  _mm_store_ps(b->chi, _mm_max_ps(_mm_load_ps(b->chi), c));
+}
+static inline void bounds_union(bounds *b, const bounds *o) {
+  _mm_store_ps(b->lo, _mm_min_ps(_mm_load_ps(b->lo), _mm_load_ps(o->lo)));
+  _mm_store_ps(b->hi, _mm_max_ps(_mm_load_ps(b->hi), _mm_load_ps(o->hi)));
+  _mm_store_ps(b->clo, _mm_min_ps(_mm_load_ps(b->clo), _mm_load_ps(o->clo)));
+  _mm_store_ps(b->chi, _mm_max_ps(_mm_load_ps(b->chi), _mm_load_ps(o->chi)));
+}
+#else
+static inline void bounds_add(bounds *b, const rec *r) {
   for (int a = 0; a < 3; a++) {
     float c = r->lo[a] + r->hi[a];
     b->lo[a] = minf(b->lo[a], r->lo[a]);
@@ -64,8 +98,16 @@ static void bin_add_rec(bin *b, const rec *r) {
     b->clo[a] = minf(b->clo[a], c);
     b->chi[a] = maxf(b->chi[a], c);
   }
-  b->n++;
 }
+static inline void bounds_union(bounds *b, const bounds *o) {
+  for (int a = 0; a < 3; a++) {
+    b->lo[a] = minf(b->lo[a], o->lo[a]);
+    b->hi[a] = maxf(b->hi[a], o->hi[a]);
+    b->clo[a] = minf(b->clo[a], o->clo[a]);
+    b->chi[a] = maxf(b->chi[a], o->chi[a]);
+  }
+}
+#endif
 
 static float half_area(const float lo[3], const float hi[3]) {
   float dx = hi[0] - lo[0], dy = hi[1] - lo[1], dz = hi[2] - lo[2];
@@ -73,143 +115,130 @@ static float half_area(const float lo[3], const float hi[3]) {
   return dx * dy + dy * dz + dz * dx;
 }
 
-static void range_from_bin(range *g, size_t first, const bin *b) {
-  g->first = first;
-  g->count = b->n;
-  memcpy(g->lo, b->lo, sizeof g->lo);
-  memcpy(g->hi, b->hi, sizeof g->hi);
-  memcpy(g->clo, b->clo, sizeof g->clo);
-  memcpy(g->chi, b->chi, sizeof g->chi);
-}
-
 /* Bounds of a run of records, recomputed. */
 static void range_bounds(const builder *bd, range *g, size_t first, size_t count) {
-  bin b;
-  bin_clear(&b);
-  for (size_t i = 0; i < count; i++) bin_add_rec(&b, &bd->r[first + i]);
-  range_from_bin(g, first, &b);
+  g->first = first;
+  g->count = count;
+  bounds_clear(&g->b);
+  for (size_t i = 0; i < count; i++) bounds_add(&g->b, &bd->r[first + i]);
 }
 
-static int bin_of(float c, float cmin, float scale, int nb) {
+static inline int bin_of(float c, float cmin, float scale, int nb) {
   int k = (int)((c - cmin) * scale);
   return k < 0 ? 0 : k >= nb ? nb - 1 : k;
 }
 
-/* The best SAH split of g: axis, first bin of the right side, the bin scale, and its cost
- * (sum of area x count over both sides); false when no axis has any centroid extent. */
-static bool best_split(const builder *bd, const range *g, int *axis, int *split, float *scale_out,
-                       float *cost) {
+/* A chosen split: records whose centroid falls in a bin below `split` go left. */
+typedef struct split {
+  int axis, split, nb;
+  float scale, cost;
+  range left, right;          /* their bounds, unions of the bins' (first and count unset) */
+} split;
+
+/* The best SAH split of g along its widest centroid extent (a third of the work of all three
+ * axes, nearly the same trees): false when the centroids have no extent. The sides' bounds come
+ * from the bins, so partitioning need not recompute them. */
+static bool best_split(const builder *bd, const range *g, split *sp) {
   int nb = g->count < N_BINS ? (int)g->count : N_BINS;
-  float blo[3][N_BINS][3], bhi[3][N_BINS][3];
-  uint32_t bn[3][N_BINS];
-  float scale[3];
-  /* only along the widest centroid extent: a third of the work, nearly the same trees */
-  int wide = 0;
-  for (int a = 1; a < 3; a++)
-    if (g->chi[a] - g->clo[a] > g->chi[wide] - g->clo[wide]) wide = a;
-  for (int a = 0; a < 3; a++) {
-    float ext = g->chi[a] - g->clo[a];
-    scale[a] = ext > 0.0f && a == wide ? (float)nb * (1.0f - 1e-6f) / ext : 0.0f;
-    for (int k = 0; k < nb; k++) {
-      bn[a][k] = 0;
-      for (int c = 0; c < 3; c++) { blo[a][k][c] = INFINITY; bhi[a][k][c] = -INFINITY; }
-    }
-  }
+  bounds bin[N_BINS], acc[N_BINS];
+  uint32_t bn[N_BINS];
+  int a = 0;
+  for (int k = 1; k < 3; k++)
+    if (g->b.chi[k] - g->b.clo[k] > g->b.chi[a] - g->b.clo[a]) a = k;
+  float ext = g->b.chi[a] - g->b.clo[a], cmin = g->b.clo[a];
+  if (!(ext > 0.0f)) return false;
+  float scale = (float)nb * (1.0f - 1e-6f) / ext;
+  for (int k = 0; k < nb; k++) { bounds_clear(&bin[k]); bn[k] = 0; }
+  const rec *r = bd->r + g->first;
   for (size_t i = 0; i < g->count; i++) {
-    const rec *r = &bd->r[g->first + i];
-    for (int a = 0; a < 3; a++) {
-      if (scale[a] == 0.0f) continue;
-      int k = bin_of(r->lo[a] + r->hi[a], g->clo[a], scale[a], nb);
-      bn[a][k]++;
-      for (int c = 0; c < 3; c++) {
-        blo[a][k][c] = minf(blo[a][k][c], r->lo[c]);
-        bhi[a][k][c] = maxf(bhi[a][k][c], r->hi[c]);
-      }
-    }
+    int k = bin_of(r[i].lo[a] + r[i].hi[a], cmin, scale, nb);
+    bn[k]++;
+    bounds_add(&bin[k], &r[i]);
   }
-  bool found = false;
-  *cost = INFINITY;
-  for (int a = 0; a < 3; a++) {
-    if (scale[a] == 0.0f) continue;
-    float rc[N_BINS], lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY,
-                                                                        -INFINITY};
-    uint32_t n = 0;
-    for (int k = nb - 1; k >= 1; k--) {   /* right sides: bins k..nb-1 */
-      n += bn[a][k];
-      for (int c = 0; c < 3; c++) { lo[c] = minf(lo[c], blo[a][k][c]); hi[c] = maxf(hi[c], bhi[a][k][c]); }
-      rc[k] = n ? half_area(lo, hi) * (float)n : -1.0f;
-    }
-    for (int c = 0; c < 3; c++) { lo[c] = INFINITY; hi[c] = -INFINITY; }
-    n = 0;
-    for (int k = 1; k < nb; k++) {       /* left sides: bins 0..k-1 */
-      n += bn[a][k - 1];
-      for (int c = 0; c < 3; c++) {
-        lo[c] = minf(lo[c], blo[a][k - 1][c]);
-        hi[c] = maxf(hi[c], bhi[a][k - 1][c]);
-      }
-      if (n == 0 || rc[k] < 0.0f) continue;
-      float c = half_area(lo, hi) * (float)n + rc[k];
-      if (c < *cost) { *cost = c; *axis = a; *split = k; *scale_out = scale[a]; found = true; }
-    }
+  float rc[N_BINS];
+  bounds run;
+  bounds_clear(&run);
+  uint32_t n = 0;
+  for (int k = nb - 1; k >= 1; k--) {   /* right sides: bins k..nb-1 */
+    n += bn[k];
+    bounds_union(&run, &bin[k]);
+    acc[k] = run;
+    rc[k] = n ? half_area(run.lo, run.hi) * (float)n : -1.0f;
   }
-  return found;
+  bounds_clear(&run);
+  n = 0;
+  sp->cost = INFINITY;
+  sp->split = -1;
+  for (int k = 1; k < nb; k++) {       /* left sides: bins 0..k-1 */
+    n += bn[k - 1];
+    bounds_union(&run, &bin[k - 1]);
+    if (n == 0 || rc[k] < 0.0f) continue;
+    float c = half_area(run.lo, run.hi) * (float)n + rc[k];
+    if (c < sp->cost) { sp->cost = c; sp->split = k; sp->left.b = run; sp->left.count = n; }
+  }
+  if (sp->split < 0) return false;
+  sp->axis = a;
+  sp->nb = nb;
+  sp->scale = scale;
+  sp->right.b = acc[sp->split];
+  sp->right.count = g->count - sp->left.count;
+  return true;
 }
 
 static uint32_t new_leaf(builder *bd, const range *g) {
   uint32_t i = (uint32_t)bd->n_nodes++;
   bnode *n = &bd->nodes[i];
-  memcpy(n->lo, g->lo, sizeof n->lo);
-  memcpy(n->hi, g->hi, sizeof n->hi);
+  memcpy(n->lo, g->b.lo, sizeof n->lo);
+  memcpy(n->hi, g->b.hi, sizeof n->hi);
   n->a = (uint32_t)g->first;
   n->b = (uint32_t)g->count | PN_BVH_LEAF;
   return i;
 }
 
+/* Partition g's records in place by sp (the same bin_of as the binning, so the counts agree). */
+static size_t partition(builder *bd, const range *g, const split *sp) {
+  rec *r = bd->r;
+  size_t i = g->first, j = g->first + g->count;
+  int a = sp->axis, k = sp->split, nb = sp->nb;
+  float cmin = g->b.clo[a], scale = sp->scale;
+  for (;;) {
+    while (i < j && bin_of(r[i].lo[a] + r[i].hi[a], cmin, scale, nb) < k) i++;
+    while (i < j && bin_of(r[j - 1].lo[a] + r[j - 1].hi[a], cmin, scale, nb) >= k) j--;
+    if (i >= j) break;
+    rec t = r[i];
+    r[i++] = r[--j];
+    r[j] = t;
+  }
+  return i - g->first;
+}
+
 static uint32_t build_rec(builder *bd, const range *g, int depth) {
-  if (g->count <= 1) return new_leaf(bd, g);
-  int axis = 0, split = 0;
-  float cost = INFINITY, scale = 0.0f;
+  if (g->count <= 1 || (float)g->count <= bd->leaf_below) return new_leaf(bd, g);
   static const float trav = 2.0f;   /* cost of a node visit, in triangle tests */
-  bool ok = depth < MAX_SAH_DEPTH && best_split(bd, g, &axis, &split, &scale, &cost);
-  float area = half_area(g->lo, g->hi);
+  split sp;
+  bool ok = depth < MAX_SAH_DEPTH && best_split(bd, g, &sp);
+  float area = half_area(g->b.lo, g->b.hi);
   if (g->count <= (size_t)bd->max_leaf &&
-      (!ok || area <= 0.0f || (float)g->count <= trav + cost / area))
+      (!ok || area <= 0.0f || (float)g->count <= trav + sp.cost / area))
     return new_leaf(bd, g);
   range lg, rg;
-  size_t nl = 0;
-  if (ok) {   /* partition, gathering both sides' bounds on the way */
-    int nb = g->count < N_BINS ? (int)g->count : N_BINS;
-    bin L, R;
-    bin_clear(&L);
-    bin_clear(&R);
-    size_t i = g->first, j = g->first + g->count;
-    while (i < j) {
-      rec *r = &bd->r[i];
-      if (bin_of(r->lo[axis] + r->hi[axis], g->clo[axis], scale, nb) < split) {
-        bin_add_rec(&L, r);
-        i++;
-        continue;
-      }
-      bin_add_rec(&R, r);
-      rec t = bd->r[--j];
-      bd->r[j] = *r;
-      *r = t;
-    }
-    nl = i - g->first;
-    range_from_bin(&lg, g->first, &L);
-    range_from_bin(&rg, i, &R);
-  }
+  size_t nl = ok ? partition(bd, g, &sp) : 0;
   if (nl == 0 || nl == g->count) {   /* no usable split: halves, in record order */
     nl = g->count / 2;
     range_bounds(bd, &lg, g->first, nl);
     range_bounds(bd, &rg, g->first + nl, g->count - nl);
+  } else {
+    lg = sp.left;
+    rg = sp.right;
+    lg.first = g->first;
+    rg.first = g->first + nl;
   }
   uint32_t me = (uint32_t)bd->n_nodes++;
   uint32_t a = build_rec(bd, &lg, depth + 1);
   uint32_t b = build_rec(bd, &rg, depth + 1);
   bnode *n = &bd->nodes[me];
-  memcpy(n->lo, g->lo, sizeof n->lo);
-  memcpy(n->hi, g->hi, sizeof n->hi);
+  memcpy(n->lo, g->b.lo, sizeof n->lo);
+  memcpy(n->hi, g->b.hi, sizeof n->hi);
   n->a = a;
   n->b = b;
   return me;
@@ -220,6 +249,7 @@ static bool bnode_leaf(const bnode *n) { return (n->b & PN_BVH_LEAF) != 0; }
 /* Emit the 4-wide node for binary inner node bi; returns its index. */
 static uint32_t collapse(const builder *bd, pn_bvh *out, uint32_t bi) {
   uint32_t me = (uint32_t)out->n_nodes++;
+  memset(out->nodes[me].spare, 0, sizeof out->nodes[me].spare);
   uint32_t kids[4] = {bd->nodes[bi].a, bd->nodes[bi].b, 0, 0};
   int nk = 2;
   while (nk < 4) {   /* open the inner child with the largest area */
@@ -267,48 +297,76 @@ static void round_box(rec *r, const double *box) {
   }
 }
 
-int pn_bvh_build(pn_bvh *bvh, const double *box, size_t n, int max_leaf) {
+/* Memory for the big arrays, 64-byte aligned. Above a few MB: in 2 MB-aligned blocks marked
+ * for transparent huge pages, since first-touch page faults (one per 4 KB, slow under a
+ * hypervisor) otherwise take a quarter of the build of a large mesh. */
+static void *alloc64(size_t bytes) {
+  bytes = (bytes + 63) / 64 * 64;
+#if defined(MADV_HUGEPAGE)
+  const size_t huge = (size_t)1 << 21;
+  if (bytes >= 2 * huge) {
+    bytes = (bytes + huge - 1) / huge * huge;
+    void *p = aligned_alloc(huge, bytes);
+    if (p) madvise(p, bytes, MADV_HUGEPAGE);   /* advice only: failure is harmless */
+    return p;
+  }
+#endif
+  return aligned_alloc(64, bytes ? bytes : 64);
+}
+
+/* The tree over bd->r[0 .. n-1] (the records are reordered into leaf order); bvh->prims gets
+ * the ids in that order. bd->r is freed. */
+static int build_tree(pn_bvh *bvh, builder *bd, size_t n) {
+  bd->nodes = alloc64(2 * n * sizeof(bnode));
+  bvh->prims = alloc64(n * sizeof *bvh->prims);
+  if (!bd->nodes || !bvh->prims) goto fail;
+  range root;
+  range_bounds(bd, &root, 0, n);
+  uint32_t top = build_rec(bd, &root, 0);
+  for (size_t i = 0; i < n; i++) bvh->prims[i] = rec_id(&bd->r[i]);
+  bvh->n_prims = n;
+  if (bnode_leaf(&bd->nodes[top])) {
+    bvh->root = PN_BVH_LEAF | ((uint32_t)(bd->nodes[top].b & ~PN_BVH_LEAF) - 1);
+  } else {
+    size_t inner = 0;
+    for (size_t i = 0; i < bd->n_nodes; i++) inner += !bnode_leaf(&bd->nodes[i]);
+    bvh->nodes = alloc64(inner * sizeof(pn_bvh_node));
+    if (!bvh->nodes) goto fail;
+    bvh->root = collapse(bd, bvh, top);
+  }
+  free(bd->r);
+  free(bd->nodes);
+  return 0;
+fail:
+  free(bd->r);
+  free(bd->nodes);
+  pn_bvh_free(bvh);
+  return -1;
+}
+
+static void bvh_clear(pn_bvh *bvh) {
   memset(bvh, 0, sizeof *bvh);
   bvh->root = PN_BVH_EMPTY;
   for (int a = 0; a < 3; a++) { bvh->lo[a] = INFINITY; bvh->hi[a] = -INFINITY; }
+}
+
+int pn_bvh_build(pn_bvh *bvh, const double *box, size_t n, int max_leaf) {
+  bvh_clear(bvh);
   if (n == 0) return 0;
   if (n >= (1u << 28)) return -1;
   if (max_leaf < 1) max_leaf = 1;
   if (max_leaf > PN_BVH_MAX_LEAF) max_leaf = PN_BVH_MAX_LEAF;
-  builder bd = {malloc(n * sizeof(rec)), malloc(2 * n * sizeof(bnode)), 0, max_leaf};
-  bvh->prims = malloc(n * sizeof *bvh->prims);
-  if (!bd.r || !bd.nodes || !bvh->prims) goto fail;
+  builder bd = {alloc64(n * sizeof(rec)), NULL, 0, max_leaf, 0.0f};
+  if (!bd.r) return -1;
   for (size_t i = 0; i < n; i++) {
     round_box(&bd.r[i], box + 6 * i);
-    bd.r[i].id = (uint32_t)i;
+    rec_set_id(&bd.r[i], (uint32_t)i);
     for (int a = 0; a < 3; a++) {
       bvh->lo[a] = fmin(bvh->lo[a], box[6 * i + a]);
       bvh->hi[a] = fmax(bvh->hi[a], box[6 * i + 3 + a]);
     }
   }
-  range root;
-  range_bounds(&bd, &root, 0, n);
-  uint32_t top = build_rec(&bd, &root, 0);
-  for (size_t i = 0; i < n; i++) bvh->prims[i] = bd.r[i].id;
-  bvh->n_prims = n;
-  if (bnode_leaf(&bd.nodes[top])) {
-    bvh->root = PN_BVH_LEAF | ((uint32_t)(bd.nodes[top].b & ~PN_BVH_LEAF) - 1);
-  } else {
-    size_t inner = 0;
-    for (size_t i = 0; i < bd.n_nodes; i++) inner += !bnode_leaf(&bd.nodes[i]);
-    size_t bytes = (inner * sizeof(pn_bvh_node) + 63) / 64 * 64;
-    bvh->nodes = aligned_alloc(64, bytes);
-    if (!bvh->nodes) goto fail;
-    bvh->root = collapse(&bd, bvh, top);
-  }
-  free(bd.r);
-  free(bd.nodes);
-  return 0;
-fail:
-  free(bd.r);
-  free(bd.nodes);
-  pn_bvh_free(bvh);
-  return -1;
+  return build_tree(bvh, &bd, n);
 }
 
 void pn_bvh_free(pn_bvh *bvh) {
@@ -330,15 +388,19 @@ void pn_bvh_ray_init(pn_bvh_ray *r, const pn_ray *ray) {
   r->ray = *ray;
   const double d[3] = {ray->dir.x, ray->dir.y, ray->dir.z}, o[3] = {ray->org.x, ray->org.y,
                                                                       ray->org.z};
+  r->org_abs = r->dir_abs = 0.0f;
   for (int a = 0; a < 3; a++) {
     float df = (float)d[a];
+    r->dir[a] = df;
     if (fabsf(df) < 1e-30f) df = copysignf(1e-30f, (float)d[a]);   /* no 0 * inf */
     r->inv[a] = 1.0f / df;
     r->org[a] = (float)o[a];
+    r->org_abs += fabsf(r->org[a]);
+    r->dir_abs += fabsf(r->dir[a]);
     r->near[a] = df >= 0.0f ? a : a + 3;
     r->far[a] = df >= 0.0f ? a + 3 : a;
   }
-  r->inv[3] = r->org[3] = 0.0f;
+  r->inv[3] = r->org[3] = r->dir[3] = 0.0f;
 }
 
 /* Slab test of a node's four boxes against (tmin, tmax): a bit mask of the hit children, and
@@ -391,71 +453,89 @@ typedef struct stack_entry {
   float tnear;
 } stack_entry;
 
-/* Nearest-hit traversal, generic in the leaf test (inlined into its two users). */
-static inline bool traverse_nearest(const pn_bvh_node *nodes, uint32_t root,
-                                    const pn_bvh_ray *r, double tmin, double *tmax,
-                                    bool (*leaf)(void *, uint32_t, uint32_t, const pn_bvh_ray *,
-                                                 double, double *),
-                                    void *ctx) {
+typedef bool (*leaf_fn)(void *, uint32_t, uint32_t, const pn_bvh_ray *, double, double *);
+
+#define ALWAYS_INLINE inline __attribute__((always_inline))
+
+/* Descend from node `code`, near child first: the farther hit children are pushed, the
+ * nearest returned (PN_BVH_EMPTY when the node's boxes are all missed). */
+static ALWAYS_INLINE uint32_t visit(const pn_bvh_node *nodes, uint32_t code, const pn_bvh_ray *r,
+                                    float ftmin, float ftmax, stack_entry *stack, int *sp) {
+  float tn[4];
+  int mask = node_test(&nodes[code], r, ftmin, ftmax, tn);
+  const uint32_t *ch = nodes[code].child;
+  if (mask == 0) return PN_BVH_EMPTY;
+  int k0 = __builtin_ctz((unsigned)mask);
+  mask &= mask - 1;
+  if (mask == 0) return ch[k0];
+  int k1 = __builtin_ctz((unsigned)mask);
+  mask &= mask - 1;
+  if (mask == 0) {   /* two: the common case */
+    if (tn[k1] < tn[k0]) { int t = k0; k0 = k1; k1 = t; }
+    stack[(*sp)++] = (stack_entry){ch[k1], tn[k1]};
+    return ch[k0];
+  }
+  /* three or four: insertion sort by entry distance */
+  stack_entry hit[4] = {{ch[k0], tn[k0]}, {ch[k1], tn[k1]}};
+  if (hit[1].tnear < hit[0].tnear) { stack_entry t = hit[0]; hit[0] = hit[1]; hit[1] = t; }
+  int nh = 2;
+  while (mask) {
+    int k = __builtin_ctz((unsigned)mask);
+    mask &= mask - 1;
+    stack_entry x = {ch[k], tn[k]};
+    int j = nh++;
+    while (j > 0 && hit[j - 1].tnear > x.tnear) { hit[j] = hit[j - 1]; j--; }
+    hit[j] = x;
+  }
+  for (int k = nh - 1; k >= 1; k--) stack[(*sp)++] = hit[k];
+  return hit[0].code;
+}
+
+/* Nearest-hit traversal, generic in the leaf test (inlined into its users). */
+static ALWAYS_INLINE bool traverse_nearest(const pn_bvh_node *nodes, uint32_t root,
+                                           const pn_bvh_ray *r, double tmin, double *tmax,
+                                           leaf_fn leaf, void *ctx) {
   stack_entry stack[STACK_SIZE];
   int sp = 0;
   bool found = false;
-  float ftmin = f_down(tmin);
-  stack[sp++] = (stack_entry){root, ftmin};
-  while (sp > 0) {
-    stack_entry e = stack[--sp];
-    if ((double)e.tnear > *tmax) continue;
-    uint32_t code = e.code;
-    while (!(code & PN_BVH_LEAF)) {
-      float tn[4];
-      int mask = node_test(&nodes[code], r, ftmin, f_up(*tmax), tn);
-      const uint32_t *ch = nodes[code].child;
-      if (mask == 0) { code = PN_BVH_EMPTY; break; }
-      /* the hit children, sorted by entry distance (insertion sort of up to four) */
-      stack_entry hit[4];
-      int nh = 0;
-      for (int k = 0; k < 4; k++) {
-        if (!(mask & (1 << k))) continue;
-        stack_entry x = {ch[k], tn[k]};
-        int j = nh++;
-        while (j > 0 && hit[j - 1].tnear > x.tnear) { hit[j] = hit[j - 1]; j--; }
-        hit[j] = x;
+  float ftmin = f_down(tmin), ftmax = f_up(*tmax);
+  uint32_t code = root;
+  for (;;) {
+    while (!(code & PN_BVH_LEAF)) code = visit(nodes, code, r, ftmin, ftmax, stack, &sp);
+    if (code != PN_BVH_EMPTY) {
+      uint32_t first = (code & ~PN_BVH_LEAF) >> 3, count = (code & 7) + 1;
+      if (leaf(ctx, first, count, r, tmin, tmax)) {
+        found = true;
+        ftmax = f_up(*tmax);
       }
-      for (int k = nh - 1; k >= 1; k--) stack[sp++] = hit[k];
-      code = hit[0].code;
     }
-    if (code == PN_BVH_EMPTY) continue;
-    uint32_t first = (code & ~PN_BVH_LEAF) >> 3, count = (code & 7) + 1;
-    if (leaf(ctx, first, count, r, tmin, tmax)) found = true;
+    do {
+      if (sp == 0) return found;
+      --sp;
+    } while (stack[sp].tnear > ftmax);
+    code = stack[sp].code;
   }
-  return found;
 }
 
-static inline bool traverse_any(const pn_bvh_node *nodes, uint32_t root, const pn_bvh_ray *r,
-                                double tmin, double tmax,
-                                bool (*leaf)(void *, uint32_t, uint32_t, const pn_bvh_ray *,
-                                             double, double *),
-                                void *ctx) {
-  uint32_t stack[STACK_SIZE];
+/* Any-hit traversal: the same order (near first finds an occluder sooner), stops at the first
+ * leaf that reports a hit. */
+static ALWAYS_INLINE bool traverse_any(const pn_bvh_node *nodes, uint32_t root,
+                                       const pn_bvh_ray *r, double tmin, double tmax,
+                                       leaf_fn leaf, void *ctx) {
+  stack_entry stack[STACK_SIZE];
   int sp = 0;
   float ftmin = f_down(tmin), ftmax = f_up(tmax);
-  stack[sp++] = root;
-  while (sp > 0) {
-    uint32_t code = stack[--sp];
-    if (code & PN_BVH_LEAF) {
-      if (code == PN_BVH_EMPTY) continue;
+  uint32_t code = root;
+  for (;;) {
+    while (!(code & PN_BVH_LEAF)) code = visit(nodes, code, r, ftmin, ftmax, stack, &sp);
+    if (code != PN_BVH_EMPTY) {
       uint32_t first = (code & ~PN_BVH_LEAF) >> 3, count = (code & 7) + 1;
       double tm = tmax;
       if (leaf(ctx, first, count, r, tmin, &tm)) return true;
-      continue;
     }
-    float tn[4];
-    int mask = node_test(&nodes[code], r, ftmin, ftmax, tn);
-    const uint32_t *ch = nodes[code].child;
-    for (int k = 3; k >= 0; k--)
-      if (mask & (1 << k)) stack[sp++] = ch[k];
+    if (sp == 0) return false;
+    code = stack[--sp].code;
   }
-  return false;
 }
 
 /* The generic leaf: each primitive through the user's callback. */
@@ -495,24 +575,43 @@ bool pn_bvh_any(const pn_bvh *bvh, const pn_bvh_ray *r, double tmin, double tmax
 
 /* ---- triangle meshes */
 
-int pn_bvh_mesh_build(pn_bvh_mesh *m, const pn_vec3 *vert, const int *idx, size_t n) {
-  memset(m, 0, sizeof *m);
-  double *box = calloc((n ? n : 1) * 6, sizeof *box);
-  if (!box) return -1;
+/* The build records straight from the float corners (exact, so no double boxes), padded as
+ * round_box pads. */
+static void mesh_recs(rec *r, pn_bvh *bvh, const pn_vec3 *vert, const int *idx, size_t n) {
+  float glo[3] = {INFINITY, INFINITY, INFINITY}, ghi[3] = {-INFINITY, -INFINITY, -INFINITY};
   for (size_t f = 0; f < n; f++) {
-    double *b = box + 6 * f;
-    for (int a = 0; a < 3; a++) { b[a] = INFINITY; b[a + 3] = -INFINITY; }
+    float lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
     for (int k = 0; k < 3; k++) {
       pn_vec3 p = vert[idx ? idx[3 * f + k] : (int)(3 * f + k)];
-      const double c[3] = {(float)p.x, (float)p.y, (float)p.z};   /* as stored */
-      for (int a = 0; a < 3; a++) { b[a] = fmin(b[a], c[a]); b[a + 3] = fmax(b[a + 3], c[a]); }
+      const float c[3] = {(float)p.x, (float)p.y, (float)p.z};
+      for (int a = 0; a < 3; a++) { lo[a] = minf(lo[a], c[a]); hi[a] = maxf(hi[a], c[a]); }
     }
+    float m = 0.0f;
+    for (int a = 0; a < 3; a++) {
+      m = maxf(m, maxf(fabsf(lo[a]), fabsf(hi[a])));
+      glo[a] = minf(glo[a], lo[a]);
+      ghi[a] = maxf(ghi[a], hi[a]);
+    }
+    /* 1.2e-6 m: at least round_box's 1e-6 m after the subtraction's own rounding */
+    float pad = maxf(1.2e-6f * m, FLT_MIN);
+    for (int a = 0; a < 3; a++) { r[f].lo[a] = lo[a] - pad; r[f].hi[a] = hi[a] + pad; }
+    rec_set_id(&r[f], (uint32_t)f);
   }
-  int err = pn_bvh_build(&m->bvh, box, n, 4);
-  free(box);
-  if (err) return -1;
-  m->tris = malloc((n ? n : 1) * sizeof *m->tris);
-  if (!m->tris) { pn_bvh_mesh_free(m); return -1; }
+  for (int a = 0; a < 3; a++) { bvh->lo[a] = glo[a]; bvh->hi[a] = ghi[a]; }
+}
+
+int pn_bvh_mesh_build(pn_bvh_mesh *m, const pn_vec3 *vert, const int *idx, size_t n) {
+  memset(m, 0, sizeof *m);
+  bvh_clear(&m->bvh);
+  if (n >= (1u << 28)) return -1;
+  m->tris = alloc64((n ? n : 1) * sizeof *m->tris);
+  if (!m->tris) return -1;
+  if (n == 0) return 0;
+  /* leaves of up to four, one SIMD test: a range of four or fewer is always a leaf */
+  builder bd = {alloc64(n * sizeof(rec)), NULL, 0, 4, 4.0f};
+  if (!bd.r) { free(m->tris); m->tris = NULL; return -1; }
+  mesh_recs(bd.r, &m->bvh, vert, idx, n);
+  if (build_tree(&m->bvh, &bd, n) != 0) { free(m->tris); m->tris = NULL; return -1; }
   for (size_t i = 0; i < n; i++) {
     uint32_t f = m->bvh.prims[i];
     for (int k = 0; k < 3; k++) {
@@ -538,7 +637,7 @@ size_t pn_bvh_mesh_bytes(const pn_bvh_mesh *m) {
   return pn_bvh_bytes(&m->bvh) + m->bvh.n_prims * sizeof(pn_bvh_tri);
 }
 
-/* Möller-Trumbore in double on a float triangle. */
+/* Möller-Trumbore in double on a float triangle: the reference answer. */
 static inline bool tri_test(const pn_bvh_tri *tr, const pn_ray *ray, double tmin, double tmax,
                             double *t, double *u, double *v) {
   double ax = tr->v[0][0], ay = tr->v[0][1], az = tr->v[0][2];
@@ -563,16 +662,95 @@ static inline bool tri_test(const pn_bvh_tri *tr, const pn_ray *ray, double tmin
   return true;
 }
 
+#if defined(__SSE2__)
+/* The float filter over a leaf's triangles: a bit per triangle that the double test might
+ * accept. Möller-Trumbore without the division, in four lanes; each quantity is compared
+ * against a bound on its float error, K ε times the 1-norm products it is made of (K = 64,
+ * several times the error the few roundings of each quantity can add, the float ray's own
+ * rounding included), so that a triangle is dropped only when the double test surely misses
+ * it. Lanes whose determinant's sign is unsure, or that overflow, are kept. */
+static inline int tri_filter(const pn_bvh_tri *tris, uint32_t first, uint32_t count,
+                             const pn_bvh_ray *r, float ftmin, float ftmax) {
+  const pn_bvh_tri *t0 = &tris[first], *t1 = &tris[first + (count > 1)];
+  const pn_bvh_tri *t2 = &tris[first + (count > 2 ? 2 : 0)];
+  const pn_bvh_tri *t3 = &tris[first + (count > 3 ? 3 : 0)];
+  __m128 ax = _mm_loadu_ps(t0->v[0]), ay = _mm_loadu_ps(t1->v[0]);
+  __m128 az = _mm_loadu_ps(t2->v[0]), aw = _mm_loadu_ps(t3->v[0]);
+  _MM_TRANSPOSE4_PS(ax, ay, az, aw);
+  __m128 bx = _mm_loadu_ps(t0->v[1]), by = _mm_loadu_ps(t1->v[1]);
+  __m128 bz = _mm_loadu_ps(t2->v[1]), bw = _mm_loadu_ps(t3->v[1]);
+  _MM_TRANSPOSE4_PS(bx, by, bz, bw);
+  __m128 cx = _mm_loadu_ps(t0->v[2]), cy = _mm_loadu_ps(t1->v[2]);
+  __m128 cz = _mm_loadu_ps(t2->v[2]), cw = _mm_loadu_ps(t3->v[2]);   /* reads face: fine */
+  _MM_TRANSPOSE4_PS(cx, cy, cz, cw);
+  const __m128 sign = _mm_set1_ps(-0.0f);
+#define ABS(x) _mm_andnot_ps(sign, (x))
+  __m128 e1x = _mm_sub_ps(bx, ax), e1y = _mm_sub_ps(by, ay), e1z = _mm_sub_ps(bz, az);
+  __m128 e2x = _mm_sub_ps(cx, ax), e2y = _mm_sub_ps(cy, ay), e2z = _mm_sub_ps(cz, az);
+  __m128 dx = _mm_set1_ps(r->dir[0]), dy = _mm_set1_ps(r->dir[1]), dz = _mm_set1_ps(r->dir[2]);
+  __m128 px = _mm_sub_ps(_mm_mul_ps(dy, e2z), _mm_mul_ps(dz, e2y));
+  __m128 py = _mm_sub_ps(_mm_mul_ps(dz, e2x), _mm_mul_ps(dx, e2z));
+  __m128 pz = _mm_sub_ps(_mm_mul_ps(dx, e2y), _mm_mul_ps(dy, e2x));
+  __m128 det = _mm_add_ps(_mm_add_ps(_mm_mul_ps(e1x, px), _mm_mul_ps(e1y, py)),
+                          _mm_mul_ps(e1z, pz));
+  __m128 tx = _mm_sub_ps(_mm_set1_ps(r->org[0]), ax);
+  __m128 ty = _mm_sub_ps(_mm_set1_ps(r->org[1]), ay);
+  __m128 tz = _mm_sub_ps(_mm_set1_ps(r->org[2]), az);
+  __m128 U = _mm_add_ps(_mm_add_ps(_mm_mul_ps(tx, px), _mm_mul_ps(ty, py)), _mm_mul_ps(tz, pz));
+  __m128 qx = _mm_sub_ps(_mm_mul_ps(ty, e1z), _mm_mul_ps(tz, e1y));
+  __m128 qy = _mm_sub_ps(_mm_mul_ps(tz, e1x), _mm_mul_ps(tx, e1z));
+  __m128 qz = _mm_sub_ps(_mm_mul_ps(tx, e1y), _mm_mul_ps(ty, e1x));
+  __m128 V = _mm_add_ps(_mm_add_ps(_mm_mul_ps(dx, qx), _mm_mul_ps(dy, qy)), _mm_mul_ps(dz, qz));
+  __m128 T = _mm_add_ps(_mm_add_ps(_mm_mul_ps(e2x, qx), _mm_mul_ps(e2y, qy)),
+                        _mm_mul_ps(e2z, qz));
+  /* error bounds */
+  __m128 e1m = _mm_add_ps(_mm_add_ps(ABS(e1x), ABS(e1y)), ABS(e1z));
+  __m128 e2m = _mm_add_ps(_mm_add_ps(ABS(e2x), ABS(e2y)), ABS(e2z));
+  __m128 sa = _mm_add_ps(_mm_add_ps(_mm_set1_ps(r->org_abs), ABS(ax)),
+                         _mm_add_ps(ABS(ay), ABS(az)));
+  const float k_eps = 64.0f * FLT_EPSILON * 0.5f;
+  __m128 kd = _mm_set1_ps(k_eps * r->dir_abs);
+  __m128 sU = _mm_mul_ps(_mm_mul_ps(kd, sa), e2m), sV = _mm_mul_ps(_mm_mul_ps(kd, sa), e1m);
+  __m128 sD = _mm_mul_ps(_mm_mul_ps(kd, e1m), e2m);
+  __m128 sT = _mm_mul_ps(_mm_mul_ps(_mm_set1_ps(k_eps), sa), _mm_mul_ps(e1m, e2m));
+  __m128 sW = _mm_add_ps(sD, _mm_add_ps(sU, sV));
+  __m128 sg = _mm_and_ps(det, sign), adet = ABS(det);
+  __m128 Us = _mm_xor_ps(U, sg), Vs = _mm_xor_ps(V, sg), Ts = _mm_xor_ps(T, sg);
+  __m128 Ws = _mm_sub_ps(_mm_sub_ps(adet, Us), Vs);
+  __m128 ok = _mm_and_ps(_mm_cmpge_ps(Us, _mm_xor_ps(sU, sign)),
+                         _mm_cmpge_ps(Vs, _mm_xor_ps(sV, sign)));
+  ok = _mm_and_ps(ok, _mm_cmpge_ps(Ws, _mm_xor_ps(sW, sign)));
+  /* t < tmax and t > tmin, each rejected only when surely false (NaN: kept) */
+  ok = _mm_andnot_ps(_mm_cmpge_ps(_mm_sub_ps(Ts, sT),
+                                  _mm_mul_ps(_mm_set1_ps(ftmax), _mm_add_ps(adet, sD))), ok);
+  ok = _mm_andnot_ps(_mm_cmple_ps(_mm_add_ps(Ts, sT),
+                                  _mm_mul_ps(_mm_set1_ps(ftmin), _mm_sub_ps(adet, sD))), ok);
+  __m128 unsure = _mm_or_ps(_mm_cmple_ps(adet, sD),
+                            _mm_cmpnlt_ps(_mm_add_ps(sW, sT), _mm_set1_ps(FLT_MAX)));
+#undef ABS
+  return _mm_movemask_ps(_mm_or_ps(ok, unsure)) & ((1 << count) - 1);
+}
+#else
+static inline int tri_filter(const pn_bvh_tri *tris, uint32_t first, uint32_t count,
+                             const pn_bvh_ray *r, float ftmin, float ftmax) {
+  (void)tris; (void)first; (void)r; (void)ftmin; (void)ftmax;
+  return (1 << count) - 1;
+}
+#endif
+
 typedef struct mesh_ctx {
   const pn_bvh_mesh *m;
   pn_bvh_tri_hit *hit;
 } mesh_ctx;
 
-static bool mesh_leaf(void *c, uint32_t first, uint32_t count, const pn_bvh_ray *r, double tmin,
+static ALWAYS_INLINE bool mesh_leaf(void *c, uint32_t first, uint32_t count, const pn_bvh_ray *r, double tmin,
                       double *tmax) {
   mesh_ctx *mc = c;
+  int mask = tri_filter(mc->m->tris, first, count, r, f_down(tmin), f_up(*tmax));
   bool found = false;
-  for (uint32_t i = first; i < first + count; i++) {
+  while (mask) {
+    uint32_t i = first + (uint32_t)__builtin_ctz((unsigned)mask);
+    mask &= mask - 1;
     double t, u, v;
     if (tri_test(&mc->m->tris[i], &r->ray, tmin, *tmax, &t, &u, &v)) {
       *tmax = t;

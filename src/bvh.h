@@ -18,10 +18,12 @@
 #define PN_BVH_EMPTY 0xffffffffu   /* child code: no child (its box is empty) */
 #define PN_BVH_MAX_LEAF 8          /* most primitives a leaf holds */
 
-/* One node: the boxes of its four children, structure of arrays. 112 bytes. */
+/* One node: the boxes of its four children, structure of arrays. 128 bytes, aligned to 64, so
+ * that a node is exactly two cache lines (the pair the adjacent-line prefetcher fetches). */
 typedef struct pn_bvh_node {
-  float b[6][4];         /* rows: lo x, lo y, lo z, hi x, hi y, hi z; columns: children */
+  _Alignas(64) float b[6][4];  /* rows: lo x, lo y, lo z, hi x, hi y, hi z; columns: children */
   uint32_t child[4];     /* inner child index, PN_BVH_LEAF code, or PN_BVH_EMPTY */
+  uint32_t spare[4];     /* padding to 128 bytes */
 } pn_bvh_node;
 
 typedef struct pn_bvh {
@@ -43,6 +45,8 @@ size_t pn_bvh_bytes(const pn_bvh *bvh);  /* memory of the nodes and the prims ar
 typedef struct pn_bvh_ray {
   pn_ray ray;            /* the ray itself (double) */
   float org[4], inv[4];  /* float origin and reciprocal direction */
+  float dir[4];          /* float direction (the triangle filter) */
+  float org_abs, dir_abs;  /* |org| and |dir| in the 1-norm: the filter's error bounds */
   int near[3], far[3];   /* rows of pn_bvh_node.b holding the near and far planes per axis */
 } pn_bvh_ray;
 
@@ -63,7 +67,10 @@ bool pn_bvh_any(const pn_bvh *bvh, const pn_bvh_ray *r, double tmin, double tmax
 /* ---- triangle meshes (bottom level) */
 
 /* One triangle, stored in leaf order: float corners (shared vertices round identically, so
- * neighbours stay watertight), tested in double. 40 bytes. */
+ * neighbours stay watertight). A leaf's (up to four) triangles go through a float SIMD
+ * Möller-Trumbore test widened by a bound on its rounding error, a conservative filter; the
+ * survivors are decided by the same test in double, so that the answer is exactly that of the
+ * double test on every triangle. 40 bytes. */
 typedef struct pn_bvh_tri {
   float v[3][3];         /* corners */
   uint32_t face;         /* the face's index in its mesh */

@@ -110,7 +110,7 @@ int main(int argc, char **argv) {
   ro.quiet = opt.quiet;
   pn_render_stats stats;
   int rc = 0;
-  if (!opt.quiet) pn_shade_warn_unrendered(&scene);
+  pn_shade_warn_unrendered(&scene);
   if (pn_render(&scene, &ro, img, &stats) != 0) {
     fprintf(stderr, "penumbra: rendering '%s' failed\n", opt.input);
     rc = EXIT_IO;

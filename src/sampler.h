@@ -17,7 +17,8 @@ enum pn_sampler_dim {
   PN_DIM_LENS_U = 2,    /* depth of field: lens position */
   PN_DIM_LENS_V = 3,
   PN_DIM_TIME = 4,      /* motion blur: time in the shutter interval */
-  PN_DIM_FREE = 5       /* first dimension for per-bounce uses (lights, gloss...) */
+  PN_DIM_FREE = 5,      /* unused (it pairs with the time in the Sobol' pairs) */
+  PN_DIM_BOUNCE = 6     /* first per-bounce dimension: see pn_sampler_dim_* below */
 };
 
 typedef struct pn_sampler pn_sampler;
@@ -59,6 +60,28 @@ static inline double pn_sampler_get(const pn_sampler *s, uint32_t px, uint32_t p
 
 /* The name of a sampler kind is valid (for option checking). */
 int pn_sampler_known(const char *name);
+
+/* The sample value, or 0.5 (the centre) without a sampler. */
+static inline double pn_sampler_get_or_mid(const pn_sampler *s, uint32_t px, uint32_t py,
+                                           uint32_t sample, uint32_t dim) {
+  return s ? s->ops->get(s, px, py, sample, dim) : 0.5;
+}
+
+/* Per-bounce dimensions: at ray depth d (1 = hits of camera rays) with n lights in the scene,
+ * light i takes the pair base + 2i, the gloss of reflection base + 2n and of refraction
+ * base + 2n + 2, with base = PN_DIM_BOUNCE + (d - 1)·(2n + 4). Each use is one Sobol' pair. */
+static inline uint32_t pn_sampler_dim_base(int depth, uint32_t n_lights) {
+  return PN_DIM_BOUNCE + (uint32_t)(depth > 1 ? depth - 1 : 0) * (2u * n_lights + 4u);
+}
+static inline uint32_t pn_sampler_dim_light(int depth, uint32_t n_lights, uint32_t i) {
+  return pn_sampler_dim_base(depth, n_lights) + 2u * i;
+}
+static inline uint32_t pn_sampler_dim_reflect(int depth, uint32_t n_lights) {
+  return pn_sampler_dim_base(depth, n_lights) + 2u * n_lights;
+}
+static inline uint32_t pn_sampler_dim_refract(int depth, uint32_t n_lights) {
+  return pn_sampler_dim_base(depth, n_lights) + 2u * n_lights + 2u;
+}
 
 /* A 64-bit hash of five integers (the random sampler's mixer), for tests and other users. */
 uint64_t pn_sampler_hash(uint32_t px, uint32_t py, uint32_t sample, uint32_t dim, uint32_t seed);

@@ -4,6 +4,9 @@
 #include <stdlib.h>
 #include <string.h>
 #include "diag.h"
+#include "camera.h"        /* DRT: the sample time */
+#include "gloss.h"         /* DRT: blur_reflect, blur_refract */
+#include "light_sample.h"  /* DRT: area and moving lights */
 #include "normal.h"
 #include "shade.h"
 #include "texture.h"
@@ -232,12 +235,24 @@ static const pn_texture *hit_texture(const pn_hit *hit) {
   return m->textures[m->face_textures[3 * (size_t)hit->face]];
 }
 
+/* ---- DRT: the sample being shaded (issue 6) */
+
+/* The exposure fraction of the camera sample being shaded: secondary rays share it. */
+static double drt_time(const pn_render_scene *rs, const pn_shade_ctx *ctx) {
+  return pn_camera_sample_time(&rs->scene->camera, ctx->sampler, ctx->px, ctx->py, ctx->sample);
+}
+
+/* The value of dimension dim for the camera sample being shaded. */
+static double drt_get(const pn_shade_ctx *ctx, uint32_t dim) {
+  return pn_sampler_get_or_mid(ctx->sampler, ctx->px, ctx->py, ctx->sample, dim);
+}
+
 /* What reaches p from a light dist away along unit l: 1 when nothing is in the way, the
  * product of the filter colours of transparent surfaces crossed, 0 when blocked. */
 static pn_rgb light_through(const pn_render_scene *rs, pn_vec3 p, double off, pn_vec3 side,
                             pn_vec3 l, double dist, pn_shade_ctx *ctx) {
   pn_vec3 org = pn_v3_madd(p, side, off);
-  pn_ray ray = {org, l, 0.0};
+  pn_ray ray = {org, l, drt_time(rs, ctx)};
   double tmax = dist - off - OFFSET_FLOOR * fmax(point_scale(p), dist);
   ctx->stats.shadow_rays++;
   if (!(tmax > 0.0) || !pn_trace_occluded(rs, &ray, 0.0, tmax)) return rgb1(1.0);
@@ -273,12 +288,16 @@ static pn_rgb trace(const pn_render_scene *rs, const pn_ray *ray, ray_state st,
 
 /* Ambient, emission and every light's diffuse and highlights for one part. */
 static pn_rgb local_light(const pn_render_scene *rs, const surface *s, const pn_finish *f,
-                          pn_rgb pig, pn_vec3 n, double att, pn_shade_ctx *ctx) {
+                          pn_rgb pig, pn_vec3 n, double att, int depth, pn_shade_ctx *ctx) {
   const pn_scene *sc = rs->scene;
   pn_rgb amb = pn_rgb_add(pn_rgb_mul(f->ambient, sc->globals.ambient_light), f->emission);
   pn_rgb col = pn_rgb_scale(pn_rgb_mul(pig, amb), att);
   for (size_t i = 0; i < sc->n_lights; i++) {
-    const pn_light *L = sc->lights[i];
+    /* DRT: the light at this sample's time, and the point of an area light it samples */
+    uint32_t ld = pn_sampler_dim_light(depth, (uint32_t)sc->n_lights, (uint32_t)i);
+    pn_light_at la;
+    const pn_light *L = pn_light_sample(sc->lights[i], s->p, drt_get(ctx, ld),
+                                        drt_get(ctx, ld + 1), drt_time(rs, ctx), &la);
     pn_vec3 l;
     double dist;
     double k = pn_shade_light_factor(L, s->p, &l, &dist);
@@ -288,8 +307,11 @@ static pn_rgb local_light(const pn_render_scene *rs, const surface *s, const pn_
     if (back && !(f->diffuse_back > 0.0 && ndl < 0.0 && gdl < 0.0)) continue;
     pn_rgb lc = pn_rgb_scale(L->color, k);
     if (!L->shadowless) {
-      lc = pn_rgb_mul(lc, light_through(rs, s->p, s->off, back ? pn_v3_neg(s->n) : s->n, l,
-                                        dist, ctx));
+      pn_vec3 sl = l;   /* DRT: towards the sampled point of an area light */
+      double sd = dist;
+      pn_light_shadow_dir(&la, L, s->p, &sl, &sd);
+      lc = pn_rgb_mul(lc, light_through(rs, s->p, s->off, back ? pn_v3_neg(s->n) : s->n, sl,
+                                        sd, ctx));
       if (max3(lc) <= 0.0) continue;
     }
     if (back) {   /* finish { diffuse A, B }: the light on the far side */
@@ -305,7 +327,7 @@ static pn_rgb local_light(const pn_render_scene *rs, const surface *s, const pn_
 /* A secondary ray from s along dir (side: the normal to start off). */
 static pn_rgb spawn(const pn_render_scene *rs, const surface *s, pn_vec3 side, pn_vec3 dir,
                     ray_state st, pn_shade_ctx *ctx) {
-  pn_ray r = {pn_v3_madd(s->p, side, s->off), dir, 0.0};
+  pn_ray r = {pn_v3_madd(s->p, side, s->off), dir, drt_time(rs, ctx)};
   return trace(rs, &r, st, ctx);
 }
 
@@ -313,7 +335,7 @@ static pn_rgb spawn(const pn_render_scene *rs, const surface *s, pn_vec3 side, p
 static double ior_of(const pn_interior *in) { return in && in->ior > 0.0 ? in->ior : 1.0; }
 
 static pn_rgb reflect_ray(const pn_render_scene *rs, const surface *s, pn_vec3 n, pn_rgb w,
-                          ray_state st, pn_shade_ctx *ctx) {
+                          double blur, ray_state st, pn_shade_ctx *ctx) {
   ray_state r = st;
   r.depth++;
   r.weight = pn_rgb_mul(st.weight, w);
@@ -322,6 +344,10 @@ static pn_rgb reflect_ray(const pn_render_scene *rs, const surface *s, pn_vec3 n
   pn_vec3 dir = pn_v3_norm(pn_v3_reflect(s->d, n));
   /* a perturbed normal may send the ray into the surface: keep it on the viewer's side */
   if (pn_v3_dot(dir, s->n) < 0.0) dir = pn_v3_norm(pn_v3_madd(dir, s->n, -2.0 * pn_v3_dot(dir, s->n)));
+  if (blur > 0.0) {   /* DRT: glossy reflection (gloss.h) */
+    uint32_t gd = pn_sampler_dim_reflect(st.depth, (uint32_t)rs->scene->n_lights);
+    dir = pn_gloss_dir(dir, s->n, blur, drt_get(ctx, gd), drt_get(ctx, gd + 1));
+  }
   ctx->stats.reflected_rays++;
   return spawn(rs, s, s->n, dir, r, ctx);
 }
@@ -329,7 +355,7 @@ static pn_rgb reflect_ray(const pn_render_scene *rs, const surface *s, pn_vec3 n
 /* What is seen through the surface (weight trans): straight on, or refracted by the ior
  * change; total internal reflection sends it back as a reflection. */
 static pn_rgb transmit_ray(const pn_render_scene *rs, const surface *s, pn_vec3 n, pn_rgb trans,
-                           ray_state st, pn_shade_ctx *ctx) {
+                           double blur, ray_state st, pn_shade_ctx *ctx) {
   ray_state r = st;
   r.depth++;
   r.weight = pn_rgb_mul(st.weight, trans);
@@ -344,6 +370,10 @@ static pn_rgb transmit_ray(const pn_render_scene *rs, const surface *s, pn_vec3 
     ctx->stats.reflected_rays++;
     pn_vec3 rd = pn_v3_norm(pn_v3_reflect(s->d, n));
     return pn_rgb_mul(trans, spawn(rs, s, s->n, rd, r, ctx));
+  }
+  if (blur > 0.0) {   /* DRT: glossy translucency (gloss.h) */
+    uint32_t gd = pn_sampler_dim_refract(st.depth, (uint32_t)rs->scene->n_lights);
+    dir = pn_gloss_dir(dir, pn_v3_neg(s->n), blur, drt_get(ctx, gd), drt_get(ctx, gd + 1));
   }
   ctx->stats.refracted_rays++;
   return pn_rgb_mul(trans, spawn(rs, s, pn_v3_neg(s->n), dir, r, ctx));
@@ -371,9 +401,9 @@ static pn_rgb shade_part(const pn_render_scene *rs, const surface *s, const pn_t
     att *= keep;
     trans = pn_rgb_scale(trans, keep);
   }
-  pn_rgb col = local_light(rs, s, f, pig, n, att, ctx);
+  pn_rgb col = local_light(rs, s, f, pig, n, att, st.depth, ctx);
   if (reflective && can_recurse) {
-    pn_rgb rc = reflect_ray(rs, s, n, pn_rgb_mul(pt->weight, refl), st, ctx);
+    pn_rgb rc = reflect_ray(rs, s, n, pn_rgb_mul(pt->weight, refl), f->blur_reflect, st, ctx);
     if (f->reflection_exponent != 1.0 && f->reflection_exponent > 0.0)
       rc = pn_rgb_make(pow(fmax(rc.r, 0.0), f->reflection_exponent),
                        pow(fmax(rc.g, 0.0), f->reflection_exponent),
@@ -381,7 +411,8 @@ static pn_rgb shade_part(const pn_render_scene *rs, const surface *s, const pn_t
     col = pn_rgb_add(col, pn_rgb_mul(refl, rc));
   }
   if (pt->bottom && max3(trans) > 0.0 && can_recurse)
-    col = pn_rgb_add(col, transmit_ray(rs, s, n, pn_rgb_mul(pt->weight, trans), st, ctx));
+    col = pn_rgb_add(col, transmit_ray(rs, s, n, pn_rgb_mul(pt->weight, trans), f->blur_refract,
+                                       st, ctx));
   return col;
 }
 
