@@ -1,6 +1,8 @@
-/* bvh.c — building (binned SAH into a binary tree, then collapsed to four children per node)
- * and traversing (SSE slab tests of four boxes, children visited near to far, a separate
- * any-hit path) the 4-wide BVH; plus its triangle-mesh specialisation. */
+/* bvh.c — building (binned SAH into a binary tree, the sides' bounds taken from the bins and
+ * records partitioned in place, then collapsed to four children per node) and traversing (SSE
+ * slab tests of four boxes, children visited near to far, a separate any-hit path) the 4-wide
+ * BVH; plus its triangle-mesh specialisation (leaves of up to four triangles tested together by
+ * a conservative float SIMD filter, the survivors in double). */
 #define _DEFAULT_SOURCE 1   /* madvise's MADV_HUGEPAGE */
 #include <float.h>
 #include <math.h>
