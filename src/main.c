@@ -108,11 +108,22 @@ int main(int argc, char **argv) {
   ro.threads = opt.threads;
   ro.tile_size = 32;
   ro.quiet = opt.quiet;
+  ro.sampler = opt.sampler;           /* distributed ray tracing (render.h) */
+  ro.spp = (uint32_t)opt.samples;
+  ro.min_spp = (uint32_t)opt.min_samples;
+  ro.max_spp = (uint32_t)opt.max_samples;
+  ro.seed = opt.seed;
+  ro.antialias = opt.antialias;
+  ro.aa_threshold = opt.aa_threshold;
+  ro.aa_confidence = opt.aa_confidence;
+  ro.aa_depth = opt.aa_depth;
+  ro.filter = opt.filter;
   pn_render_stats stats;
   int rc = 0;
   pn_shade_warn_unrendered(&scene);
-  if (pn_render(&scene, &ro, img, &stats) != 0) {
-    fprintf(stderr, "penumbra: rendering '%s' failed\n", opt.input);
+  int rerr = pn_render(&scene, &ro, img, &stats);
+  if (rerr != 0) {
+    fprintf(stderr, "penumbra: rendering '%s' failed: %s\n", opt.input, pn_render_strerror(rerr));
     rc = EXIT_IO;
   }
   if (rc == 0) {

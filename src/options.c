@@ -20,7 +20,9 @@
 typedef enum pn_key {
   K_INPUT, K_OUTPUT, K_WIDTH, K_HEIGHT, K_FORMAT, K_FILETYPE, K_BITS, K_EXR_FLOAT, K_THREADS,
   K_LIBPATH, K_QUIET, K_VERBOSE, K_DISPLAY, K_HELP, K_VERSION, K_PARSE_ONLY, K_DUMP_AST,
-  K_DUMP_SCENE, K_MAX_LOOP, K_MAX_DEPTH, K_DEFINE, K_CROSSCHECK
+  K_DUMP_SCENE, K_MAX_LOOP, K_MAX_DEPTH, K_DEFINE, K_CROSSCHECK,
+  K_SAMPLES, K_MIN_SAMPLES, K_MAX_SAMPLES, K_SAMPLER, K_FILTER, K_SEED, K_ANTIALIAS,
+  K_AA_THRESHOLD, K_AA_METHOD, K_AA_CONFIDENCE, K_AA_DEPTH, K_JITTER, K_JITTER_AMOUNT
 } pn_key;
 
 /* Parsing state shared by argv and the INI files it names. */
@@ -140,6 +142,91 @@ static int set_number(parse_ctx *c, int *slot, const char *what, long lo, long h
   return 0;
 }
 
+/* A decimal number in [lo, hi] with nothing after it. */
+static int set_real(parse_ctx *c, double *slot, const char *what, double lo, double hi,
+                    const char *val, const char *where) {
+  char *end = NULL;
+  double v = strtod(val, &end);
+  if (end == val || *end || !(v >= lo && v <= hi))
+    return fail(c, "invalid %s '%s' in '%s' (expected %g..%g)", what, val, where, lo, hi);
+  *slot = v;
+  return 0;
+}
+
+static int set_sampler(parse_ctx *c, const char *val, const char *where) {
+  static const char *const names[] = {"sobol", "stratified", "random", "center"};
+  for (size_t i = 0; i < sizeof names / sizeof names[0]; i++)
+    if (strcmp(val, names[i]) == 0) return set_string(c, &c->opt->sampler, val);
+  return fail(c, "unknown sampler '%s' in '%s' (expected sobol, stratified, random or center)",
+              val, where);
+}
+
+static int set_filter(parse_ctx *c, const char *val, const char *where) {
+  static const char *const names[] = {"box", "tent", "triangle", "gaussian", "mitchell"};
+  const char *colon = strchr(val, ':');
+  size_t n = colon ? (size_t)(colon - val) : strlen(val);
+  bool ok = false;
+  for (size_t i = 0; i < sizeof names / sizeof names[0]; i++)
+    ok = ok || (strlen(names[i]) == n && strncmp(val, names[i], n) == 0);
+  double w = 1.0;
+  if (ok && colon) {
+    char *end = NULL;
+    w = strtod(colon + 1, &end);
+    ok = end != colon + 1 && !*end && w > 0.0 && w <= 64.0;
+  }
+  if (!ok)
+    return fail(c, "invalid filter '%s' in '%s' (expected box, tent, gaussian or mitchell,"
+                " optionally :WIDTH in pixels, 0 < WIDTH <= 64)", val, where);
+  return set_string(c, &c->opt->filter, val);
+}
+
+/* The DRT options (options.h). */
+static int apply_drt(parse_ctx *c, pn_key k, const char *val, const char *where) {
+  pn_options *o = c->opt;
+  bool b = true;
+  switch (k) {
+  case K_SAMPLES: return set_number(c, &o->samples, "sample count", 1, 1048576, val, where);
+  case K_MIN_SAMPLES: return set_number(c, &o->min_samples, "sample count", 1, 1048576, val, where);
+  case K_MAX_SAMPLES: return set_number(c, &o->max_samples, "sample count", 1, 1048576, val, where);
+  case K_SAMPLER: return set_sampler(c, val, where);
+  case K_FILTER: return set_filter(c, val, where);
+  case K_SEED: {
+    int v;
+    if (!parse_int(val, 0, 2147483647, &v))
+      return fail(c, "invalid seed '%s' in '%s' (expected 0..2147483647)", val, where);
+    o->seed = (unsigned)v;
+    return 0;
+  }
+  case K_AA_THRESHOLD: return set_real(c, &o->aa_threshold, "threshold", 0.0, 3.0, val, where);
+  case K_AA_CONFIDENCE:
+    return set_real(c, &o->aa_confidence, "confidence", 0.0, 0.999999, val, where);
+  case K_AA_METHOD: return set_number(c, &o->aa_method, "sampling method", 1, 3, val, where);
+  case K_AA_DEPTH: return set_number(c, &o->aa_depth, "anti-aliasing depth", 1, 9, val, where);
+  case K_JITTER_AMOUNT: return set_real(c, &o->jitter_amount, "jitter", 0.0, 1.0, val, where);
+  case K_ANTIALIAS:
+  case K_JITTER:
+    if (val && !parse_bool(val, &b)) {
+      /* +A0.3: on, with a threshold; Antialias=0.3 is not valid in POV-Ray either */
+      if (k == K_ANTIALIAS && c->file == NULL) {
+        if (set_real(c, &o->aa_threshold, "threshold", 0.0, 3.0, val, where)) return 1;
+        o->antialias = true;
+        return 0;
+      }
+      if (k == K_JITTER && c->file == NULL) {
+        if (set_real(c, &o->jitter_amount, "jitter", 0.0, 1.0, val, where)) return 1;
+        o->jitter = true;
+        return 0;
+      }
+      return fail(c, "invalid boolean '%s' in '%s' (expected on/off, true/false, yes/no, 1/0)",
+                  val, where);
+    }
+    *(k == K_ANTIALIAS ? &o->antialias : &o->jitter) = b;
+    return 0;
+  default: break;
+  }
+  return fail(c, "internal error: unhandled option in '%s'", where);
+}
+
 /* Declare=NAME=VALUE: NAME an identifier, VALUE a number or a "quoted string". */
 static int add_define(parse_ctx *c, const char *val, const char *where) {
   const char *eq = strchr(val, '=');
@@ -194,6 +281,10 @@ static int apply(parse_ctx *c, pn_key k, const char *val, const char *where) {
   case K_MAX_DEPTH: return set_number(c, &o->max_macro_depth, "nesting limit", 1, 100000, val, where);
   case K_DEFINE: return add_define(c, val, where);
   case K_CROSSCHECK: o->crosscheck = true; return 0;
+  case K_SAMPLES: case K_MIN_SAMPLES: case K_MAX_SAMPLES: case K_SAMPLER: case K_FILTER:
+  case K_SEED: case K_ANTIALIAS: case K_AA_THRESHOLD: case K_AA_METHOD: case K_AA_CONFIDENCE:
+  case K_AA_DEPTH: case K_JITTER: case K_JITTER_AMOUNT:
+    return apply_drt(c, k, val, where);
   case K_VERBOSE:
   case K_DISPLAY:
     if (val && !parse_bool(val, &b))
@@ -207,7 +298,8 @@ static int apply(parse_ctx *c, pn_key k, const char *val, const char *where) {
 
 /* ---- POV-Ray switches: +W640, -H480, +FN16, +V, -D ... ----------------------------------- */
 
-typedef enum { SW_VALUE, SW_BOOL, SW_FILETYPE } sw_kind;
+/* SW_OPTIONAL: on/off by the sign, with an optional attached value when '+' (+A0.3, +J0.5) */
+typedef enum { SW_VALUE, SW_BOOL, SW_FILETYPE, SW_OPTIONAL } sw_kind;
 
 typedef struct pov_switch {
   const char *name; /* matched case-insensitively; longer names first */
@@ -219,6 +311,8 @@ static const pov_switch pov_switches[] = {
   {"WT", K_THREADS, SW_VALUE}, {"W", K_WIDTH, SW_VALUE}, {"H", K_HEIGHT, SW_VALUE},
   {"I", K_INPUT, SW_VALUE},    {"O", K_OUTPUT, SW_VALUE}, {"L", K_LIBPATH, SW_VALUE},
   {"F", K_FILETYPE, SW_FILETYPE}, {"V", K_VERBOSE, SW_BOOL}, {"D", K_DISPLAY, SW_BOOL},
+  {"AM", K_AA_METHOD, SW_VALUE}, {"AC", K_AA_CONFIDENCE, SW_VALUE},
+  {"A", K_ANTIALIAS, SW_OPTIONAL}, {"R", K_AA_DEPTH, SW_VALUE}, {"J", K_JITTER, SW_OPTIONAL},
 };
 
 /* arg starts with '+' or '-'. For switches with a value the sign does not matter, as in
@@ -234,6 +328,12 @@ static int pov_switch_arg(parse_ctx *c, const char *arg) {
     case SW_BOOL:
       if (*val) continue; /* +V1, +DG...: not this switch */
       return apply(c, s->key, arg[0] == '+' ? "on" : "off", arg);
+    case SW_OPTIONAL:
+      if (arg[0] == '-') {
+        if (*val) return fail(c, "'%s': %c%s takes no value when off", arg, arg[0], s->name);
+        return apply(c, s->key, "off", arg);
+      }
+      return apply(c, s->key, *val ? val : "on", arg);
     case SW_FILETYPE:
       if (arg[0] == '-')
         return fail(c, "'%s' would turn file output off; penumbra always writes an image"
@@ -270,6 +370,9 @@ static const gnu_option gnu_options[] = {
   {"dump-scene", 0, K_DUMP_SCENE, false}, {"max-loop-iterations", 0, K_MAX_LOOP, true},
   {"max-macro-depth", 0, K_MAX_DEPTH, true}, {"define", 0, K_DEFINE, true},
   {"crosscheck", 0, K_CROSSCHECK, false},
+  {"samples", 0, K_SAMPLES, true},       {"min-samples", 0, K_MIN_SAMPLES, true},
+  {"max-samples", 0, K_MAX_SAMPLES, true}, {"sampler", 0, K_SAMPLER, true},
+  {"filter", 0, K_FILTER, true},         {"seed", 0, K_SEED, true},
   {NULL, '?', K_HELP, false},
 };
 #define N_GNU (sizeof gnu_options / sizeof gnu_options[0])
@@ -363,6 +466,9 @@ static const ini_key ini_keys[] = {
   {"Height", K_HEIGHT},         {"Output_File_Type", K_FILETYPE}, {"Bits_Per_Color", K_BITS},
   {"Library_Path", K_LIBPATH},  {"Work_Threads", K_THREADS},     {"Verbose", K_VERBOSE},
   {"Display", K_DISPLAY},        {"Declare", K_DEFINE},
+  {"Antialias", K_ANTIALIAS},    {"Antialias_Threshold", K_AA_THRESHOLD},
+  {"Sampling_Method", K_AA_METHOD}, {"Antialias_Confidence", K_AA_CONFIDENCE},
+  {"Antialias_Depth", K_AA_DEPTH}, {"Jitter", K_JITTER}, {"Jitter_Amount", K_JITTER_AMOUNT},
 };
 
 static char *trim(char *s) {
@@ -518,6 +624,9 @@ void pn_options_free(pn_options *opt) {
   free(opt->include_paths);
   for (int i = 0; i < opt->n_defines; i++) free(opt->defines[i]);
   free(opt->defines);
+  free(opt->sampler);
+  free(opt->filter);
+  opt->sampler = opt->filter = NULL;
   opt->defines = NULL;
   opt->n_defines = 0;
   opt->input = opt->output = NULL;
@@ -627,6 +736,22 @@ void pn_options_usage(FILE *out) {
     "Rendering:\n"
     "  -j, --threads N, +WTN      worker threads, 0..1024 (default 0: one per CPU)\n"
     "\n"
+    "Sampling (distributed ray tracing; without these a scene using no DRT feature\n"
+    "takes one ray through each pixel centre):\n"
+    "      --samples N            N camera samples per pixel (anti-aliasing on)\n"
+    "      --min-samples N        adaptive sampling: at least N (default 4)\n"
+    "      --max-samples N        adaptive sampling: at most N (default 4^depth)\n"
+    "      --sampler NAME         sobol (default), stratified, random, center\n"
+    "      --filter NAME[:W]      pixel filter box (1), tent (2), gaussian (3),\n"
+    "                             mitchell (4); W = full width in pixels\n"
+    "      --seed N               decorrelate the sample streams (default 0)\n"
+    "  +A[T], -A                  adaptive anti-aliasing: stop when the confidence\n"
+    "                             interval of the pixel is within T (default 0.3)\n"
+    "  +AMn                       sampling method; 1, 2, 3 all mean adaptive (+AM3)\n"
+    "  +ACc                       confidence of that interval (default 0.9)\n"
+    "  +Rn                        at most 4^n samples per pixel (default 3: 64)\n"
+    "  +J[a], -J                  accepted (samples are always jittered)\n"
+    "\n"
     "Messages:\n"
     "  -q, --quiet                no progress and no statistics\n"
     "      --verbose, +V          more messages (-V turns them off)\n"
@@ -642,7 +767,9 @@ void pn_options_usage(FILE *out) {
     "or file names; ';' starts a comment. Keys (case-insensitive):\n"
     "  Input_File_Name, Output_File_Name, Width, Height, Work_Threads,\n"
     "  Output_File_Type (N, N8, N16, E, P, P8, P16), Bits_Per_Color (8, 16),\n"
-    "  Library_Path (repeatable), Verbose, Display (on/off, true/false, yes/no, 1/0)\n"
+    "  Library_Path (repeatable), Verbose, Display (on/off, true/false, yes/no, 1/0),\n"
+    "  Antialias, Antialias_Threshold, Sampling_Method, Antialias_Confidence,\n"
+    "  Antialias_Depth, Jitter, Jitter_Amount\n"
     "\n"
     "#include search order: the including file's folder, the scene's folder,\n"
     "then the --include-path/+L folders in the order given, then\n"

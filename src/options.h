@@ -32,6 +32,20 @@ typedef struct pn_options {
   bool crosscheck;       /* --crosscheck: render with penumbra and POV-Ray and compare */
   char **defines;        /* Declare=NAME=VALUE / --define NAME=VALUE, in order ("NAME=VALUE") */
   int n_defines;
+  /* distributed ray tracing (render.h explains how they combine with the scene) */
+  int samples;           /* --samples N: a fixed count per pixel; 0 = not given */
+  int min_samples;       /* --min-samples N (adaptive minimum); 0 = not given */
+  int max_samples;       /* --max-samples N (adaptive maximum); 0 = not given */
+  char *sampler;         /* --sampler sobol|stratified|random (or center); NULL = not given */
+  char *filter;          /* --filter NAME[:WIDTH]; NULL = not given */
+  unsigned seed;         /* --seed N (default 0) */
+  bool antialias;        /* +A[threshold] / -A, Antialias= */
+  double aa_threshold;   /* +A0.3, Antialias_Threshold=; 0 = not given (0.3) */
+  int aa_method;         /* +AM1..3, Sampling_Method=: all mapped onto adaptive (+AM3) */
+  double aa_confidence;  /* +AC0.9, Antialias_Confidence=; 0 = not given (0.9) */
+  int aa_depth;          /* +R3, Antialias_Depth=: max samples 4^depth; 0 = not given */
+  bool jitter;           /* +J / -J, Jitter=: accepted (samples are always jittered) */
+  double jitter_amount;  /* +J0.5, Jitter_Amount=: accepted */
 } pn_options;
 
 void pn_options_init(pn_options *opt);

@@ -209,6 +209,72 @@ static void test_order_and_mixing(void) {
   pn_options_free(&o);
 }
 
+/* The DRT options: one row per spelling, what it sets. */
+typedef struct drt_case {
+  const char *args[5];   /* NULL-terminated */
+  int samples, min_samples, max_samples;
+  const char *sampler, *filter;
+  unsigned seed;
+  int antialias;          /* -1: not checked */
+  double threshold, confidence;
+  int method, depth;
+} drt_case;
+
+static const drt_case drt_cases[] = {
+  {{"--samples", "16"}, 16, 0, 0, NULL, NULL, 0, 0, 0, 0, 0, 0},
+  {{"--samples=4", "--min-samples", "2", "--max-samples=64"}, 4, 2, 64, NULL, NULL, 0, 0, 0, 0, 0, 0},
+  {{"--sampler", "stratified"}, 0, 0, 0, "stratified", NULL, 0, 0, 0, 0, 0, 0},
+  {{"--sampler=random", "--seed", "7"}, 0, 0, 0, "random", NULL, 7, 0, 0, 0, 0, 0},
+  {{"--filter", "mitchell:3.5"}, 0, 0, 0, NULL, "mitchell:3.5", 0, 0, 0, 0, 0, 0},
+  {{"--filter=gaussian"}, 0, 0, 0, NULL, "gaussian", 0, 0, 0, 0, 0, 0},
+  {{"+A"}, 0, 0, 0, NULL, NULL, 0, 1, 0, 0, 0, 0},
+  {{"+A0.1", "+AC0.95"}, 0, 0, 0, NULL, NULL, 0, 1, 0.1, 0.95, 0, 0},
+  {{"+A", "-A"}, 0, 0, 0, NULL, NULL, 0, 0, 0, 0, 0, 0},
+  {{"+AM2", "+R4", "+a"}, 0, 0, 0, NULL, NULL, 0, 1, 0, 0, 2, 4},
+  {{"-am3", "-r2"}, 0, 0, 0, NULL, NULL, 0, 0, 0, 0, 3, 2},
+  {{"+J", "-J", "+J0.5"}, 0, 0, 0, NULL, NULL, 0, -1, 0, 0, 0, 0},
+};
+
+static void test_drt_options(void) {
+  for (size_t i = 0; i < sizeof drt_cases / sizeof drt_cases[0]; i++) {
+    const drt_case *t = &drt_cases[i];
+    pn_options o;
+    int rc = parse_list(&o, t->args);
+    if (rc != 0) fprintf(stderr, "drt case %zu: %s\n", i, err);
+    CHECK(rc == 0);
+    CHECK(o.samples == t->samples && o.min_samples == t->min_samples);
+    CHECK(o.max_samples == t->max_samples && o.seed == t->seed);
+    CHECK(t->sampler ? streq(o.sampler, t->sampler) : o.sampler == NULL);
+    CHECK(t->filter ? streq(o.filter, t->filter) : o.filter == NULL);
+    if (t->antialias >= 0) CHECK(o.antialias == (t->antialias == 1));
+    CHECK(o.aa_threshold == t->threshold && o.aa_confidence == t->confidence);
+    CHECK(o.aa_method == t->method && o.aa_depth == t->depth);
+    pn_options_free(&o);
+  }
+  pn_options o;
+  CHECK(PARSE(&o, "+J0.5") == 0 && o.jitter && o.jitter_amount == 0.5);
+  pn_options_free(&o);
+  const char *ini = write_file("aa.ini", "Antialias=on\nAntialias_Threshold=0.2\n"
+                               "Sampling_Method=3\nAntialias_Depth=2\nAntialias_Confidence=0.8\n"
+                               "Jitter=off\n");
+  char path[256];
+  snprintf(path, sizeof path, "%s", ini);
+  CHECK(PARSE(&o, path) == 0);
+  CHECK(o.antialias && o.aa_threshold == 0.2 && o.aa_method == 3 && o.aa_depth == 2);
+  CHECK(o.aa_confidence == 0.8 && !o.jitter);
+  pn_options_free(&o);
+  EXPECT_ERROR("invalid sample count '0'", "--samples", "0");
+  EXPECT_ERROR("unknown sampler 'halton'", "--sampler", "halton");
+  EXPECT_ERROR("invalid filter 'lanczos'", "--filter", "lanczos");
+  EXPECT_ERROR("invalid filter 'box:0'", "--filter", "box:0");
+  EXPECT_ERROR("invalid sampling method '4'", "+AM4");
+  EXPECT_ERROR("invalid confidence '1.5'", "+AC1.5");
+  EXPECT_ERROR("invalid threshold 'x'", "+Ax");
+  EXPECT_ERROR("takes no value when off", "-A0.3");
+  EXPECT_ERROR("invalid anti-aliasing depth '0'", "+R0");
+  EXPECT_ERROR("invalid seed '-1'", "--seed", "-1");
+}
+
 static void test_errors(void) {
   EXPECT_ERROR("more than one scene file given: 'a.pov' and 'b.pov'", "a.pov", "b.pov");
   EXPECT_ERROR("invalid width 'abc' in '+Wabc'", "+Wabc");
@@ -228,7 +294,7 @@ static void test_errors(void) {
   EXPECT_ERROR("unknown option '--widt'", "--widt", "5"); /* no abbreviations */
   EXPECT_ERROR("unknown switch '+Q9'", "+Q9");
   EXPECT_ERROR("unknown switch '-q9'", "-q9");
-  EXPECT_ERROR("unknown switch '+A0.3'", "+A0.3");
+  EXPECT_ERROR("unknown switch '+Z1'", "+Z1");
   EXPECT_ERROR("unknown switch '+V1'", "+V1");
   EXPECT_ERROR("unknown switch '+'", "+");
   EXPECT_ERROR("unknown option '-'", "-");
@@ -487,6 +553,7 @@ int main(void) {
   test_pov_switches();
   test_order_and_mixing();
   test_errors();
+  test_drt_options();
   test_ini();
   test_finish();
   test_usage();
