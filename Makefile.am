@@ -28,7 +28,7 @@ CORE = src/vec.h src/xform.c src/xform.h src/color.h src/scene.c src/scene.h src
 GEOM = \
 	src/shape.h src/shape_sphere.c src/shape_plane.c src/shape_box.c \
 	src/shape_cylinder.c src/shape_cone.c src/shape_torus.c src/shape_disc.c \
-	src/shape_triangle.c src/shape_polygon.c src/shape_mesh.c \
+	src/shape_triangle.c src/shape_polygon.c src/shape_mesh.c src/shape_quadric.c \
 	src/csg.c src/csg.h src/bvh.c src/bvh.h src/trace.c src/trace.h
 
 # --- shading (issue 5): patterns, textures, lighting

@@ -73,6 +73,7 @@ static void pn_yyerror(const pn_loc *loc, yyscan_t scanner, pn_lexctx *ctx, cons
 %token LE "'<='" GE "'>='" NE "'!='"
 %token LEXERROR "invalid input"
 %token <str> BADDIRECTIVE "unsupported directive"
+%token <node> MACRODEF "macro definition"
 
 %type <node> items item directive elsepart cases params param rhs
 %type <node> expr full primary vlist args arglist arg dims inits initlist init member
@@ -134,6 +135,7 @@ directive:
 | FOR '(' IDENT ',' arglist ')' items END { $$ = pn_ast_named(PN_AST_FOR, $3, $5, $7, @1); }
 | SWITCH '(' full ')' cases END         { $$ = N(PN_AST_SWITCH, $3, $5, @1); }
 | MACRO IDENT '(' params ')' items END  { $$ = pn_ast_named(PN_AST_MACRO, $2, $4, $6, @1); }
+| MACRODEF                              { $$ = $1; }
 | INCLUDE expr %prec ITEM                { $$ = N(PN_AST_INCLUDE, $2, NULL, @$); }
 | VERSION expr %prec ITEM                { $$ = N(PN_AST_VERSION, $2, NULL, @$); }
 | DEBUG expr %prec ITEM                  { $$ = pn_ast_op(PN_AST_MESSAGE, 0, $2, NULL, NULL, @$); }

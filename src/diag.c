@@ -4,6 +4,9 @@
 #include "diag.h"
 
 static int n_errors, n_warnings, quiet_warnings;
+static char *capture;           /* pn_diag_capture: the first error goes here, nothing printed */
+static size_t capture_len;
+static int captured;
 
 static void print_chain(const pn_source *src) {
   if (!src || !src->parent) return;
@@ -43,6 +46,18 @@ void pn_diag_verror(pn_loc loc, const char *kind, const char *fmt, va_list ap) {
 void pn_diag_error(pn_loc loc, const char *fmt, ...) {
   va_list ap;
   va_start(ap, fmt);
+  if (capture) {
+    if (captured++ == 0) {
+      int line = 0, col = 0, k = 0;
+      if (loc.src) {
+        pn_source_linecol(loc.src, loc.begin, &line, &col);
+        k = snprintf(capture, capture_len, "%s:%d:%d: ", loc.src->path, line, col);
+      }
+      if (k >= 0 && (size_t)k < capture_len) vsnprintf(capture + k, capture_len - (size_t)k, fmt, ap);
+    }
+    va_end(ap);
+    return;
+  }
   n_errors++;
   pn_diag_verror(loc, "error", fmt, ap);
   va_end(ap);
@@ -59,6 +74,7 @@ void pn_diag_warning(pn_loc loc, const char *fmt, ...) {
 
 void pn_diag_note(pn_loc loc, const char *fmt, ...) {
   va_list ap;
+  if (capture) return;
   va_start(ap, fmt);
   pn_diag_verror(loc, "note", fmt, ap);
   va_end(ap);
@@ -72,3 +88,11 @@ int pn_diag_errors(void) { return n_errors; }
 int pn_diag_warnings(void) { return n_warnings; }
 void pn_diag_reset(void) { n_errors = n_warnings = 0; }
 void pn_diag_set_quiet_warnings(int quiet) { quiet_warnings = quiet; }
+
+char *pn_diag_capture(char *buf, size_t len) {
+  char *old = capture;
+  capture = buf;
+  capture_len = len;
+  if (buf) { buf[0] = '\0'; captured = 0; }
+  return old;
+}

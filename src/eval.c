@@ -593,6 +593,8 @@ bool pn_cursor_optional_bool(pn_cursor *c) {
 const pn_ast *pn_eval_bind_macro(pn_eval *ev, const pn_ast *call) {
   pn_value *m = pn_eval_lookup(ev, call->str);
   const pn_ast *def = m->ptr;
+  if (def->op == 1)
+    pn_eval_fail(ev, call->loc, "macro '%s' cannot be run by penumbra: %s", call->str, def->a->str);
   const pn_ast *params = def->a, *args = call->a;
   if (params->n != args->n)
     pn_eval_fail(ev, call->loc, "macro '%s' takes %d argument%s, %d given", call->str, params->n,

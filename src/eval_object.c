@@ -124,7 +124,7 @@ static void object_list_block(pn_eval *ev, const pn_ast *block, pn_object *o, bo
 static const char *shape_word(const pn_object *o) {
   static const char *const names[] = {
     "sphere", "plane", "box", "cylinder", "cone", "torus", "disc", "triangle", "smooth_triangle",
-    "polygon", "mesh", "union", "merge", "intersection", "difference",
+    "polygon", "mesh", "union", "merge", "intersection", "difference", "quadric",
   };
   return names[o->shape];
 }
@@ -310,6 +310,16 @@ static void shape_polygon(pn_eval *ev, pn_cursor *c, pn_object *o) {
   }
 }
 
+static void shape_quadric(pn_cursor *c, pn_object *o) {
+  pn_vec3 a = pn_cursor_vector(c, "the quadric's <A, B, C>");
+  pn_vec3 b = pn_cursor_vector(c, "the quadric's <D, E, F>");
+  pn_vec3 d = pn_cursor_vector(c, "the quadric's <G, H, I>");
+  put3(o->p, a);
+  put3(o->p + 3, b);
+  put3(o->p + 6, d);
+  o->p[9] = pn_cursor_float(c, "the quadric's constant J");
+}
+
 /* ---- the object block */
 
 pn_object *pn_eval_object(pn_eval *ev, const pn_ast *block) {
@@ -332,6 +342,7 @@ pn_object *pn_eval_object(pn_eval *ev, const pn_ast *block) {
     shape_triangle(&c, o, true);
     break;
   case PN_KW_POLYGON: o = new_object(PN_SHAPE_POLYGON, loc); shape_polygon(ev, &c, o); break;
+  case PN_KW_QUADRIC: o = new_object(PN_SHAPE_QUADRIC, loc); shape_quadric(&c, o); break;
   case PN_KW_MESH: case PN_KW_MESH2:
     o = new_object(PN_SHAPE_MESH, loc);
     pn_eval_mesh(ev, &c, o, block->kw == PN_KW_MESH2);
@@ -376,6 +387,7 @@ bool pn_eval_is_object_keyword(pn_kw kw) {
   case PN_KW_SPHERE: case PN_KW_PLANE: case PN_KW_BOX: case PN_KW_CYLINDER: case PN_KW_CONE:
   case PN_KW_TORUS: case PN_KW_DISC: case PN_KW_TRIANGLE: case PN_KW_SMOOTH_TRIANGLE:
   case PN_KW_POLYGON: case PN_KW_MESH: case PN_KW_MESH2: case PN_KW_UNION: case PN_KW_MERGE:
+  case PN_KW_QUADRIC:
   case PN_KW_INTERSECTION: case PN_KW_DIFFERENCE: case PN_KW_OBJECT:
     return true;
   default:

@@ -1,6 +1,8 @@
 /* parse.c — running the scanner and parser over one source file. */
 #include <stdio.h>
+#include <stdbool.h>
 #include <stdlib.h>
+#include <string.h>
 #include "diag.h"
 #include "parse.h"
 #include "grammar/parser.h"
@@ -35,10 +37,91 @@ struct pn_tokq {
   int head, n;   /* tokens t[head .. head+n-1] wait to be handed out */
 };
 
+/* A macro's tokens, handed to a parse of their own. */
+struct pn_replay {
+  qtok *t;
+  int n, pos;
+};
+
 static int queue_read(pn_lexctx *ctx, yyscan_t scanner, qtok *q) {
+  if (ctx->replay) {
+    struct pn_replay *r = ctx->replay;
+    if (r->pos < r->n) *q = r->t[r->pos++];
+    else memset(q, 0, sizeof *q);   /* end of the macro: end of input */
+    return q->tok;
+  }
   q->tok = pn_scan_token(&q->val, &q->loc, scanner);
-  (void)ctx;
   return q->tok;
+}
+
+static void free_token(qtok *t) {
+  if (t->tok == STRING || t->tok == IDENT || t->tok == BADDIRECTIVE) free(t->val.str);
+}
+
+/* ---- macros parsed on their own
+ *
+ * A few include files build syntax across directives inside a macro (shapes.inc writes a
+ * mesh2 either to a file or inline, token by token). Each #macro … #end is therefore read as
+ * its own parse: the directive nesting is counted on the tokens, and if the macro's text is not
+ * a well-formed body, the macro is still defined, and calling it reports why. */
+
+static bool opens_block(int tok) {
+  return tok == IF || tok == IFDEF || tok == IFNDEF || tok == WHILE || tok == FOR ||
+         tok == SWITCH || tok == MACRO;
+}
+
+static pn_ast *parse_macro(pn_lexctx *ctx, yyscan_t scanner, qtok *first) {
+  struct pn_replay r = {NULL, 0, 0};
+  int cap = 64, depth = 0;
+  r.t = malloc(sizeof *r.t * (size_t)cap);
+  if (!r.t) { perror("penumbra"); exit(3); }
+  r.t[r.n++] = *first;
+  int saved_braces = ctx->n_braces;
+  for (depth = 1; depth > 0;) {
+    if (r.n == cap) {
+      qtok *t = realloc(r.t, sizeof *r.t * (size_t)(cap *= 2));
+      if (!t) { perror("penumbra"); exit(3); }
+      r.t = t;
+    }
+    int tok = queue_read(ctx, scanner, &r.t[r.n++]);
+    if (tok == 0) break;
+    if (opens_block(tok)) depth++;
+    else if (tok == END) depth--;
+  }
+  if (ctx->n_braces > saved_braces) ctx->n_braces = saved_braces;  /* braces inside are its own */
+  pn_lexctx sub = {0};
+  sub.src = ctx->src;
+  sub.replay = &r;
+  sub.queue = calloc(1, sizeof *sub.queue);
+  if (!sub.queue) { perror("penumbra"); exit(3); }
+  /* the name, copied now: the parse takes ownership of the tokens' strings */
+  char *name = strdup(r.n > 1 && r.t[1].tok == IDENT ? r.t[1].val.str : "?");
+  if (!name) { perror("penumbra"); exit(3); }
+  pn_lexctx *root_ctx = pn_yyget_extra(scanner);
+  pn_lexctx *outer = root_ctx->active;
+  root_ctx->active = &sub;
+  char msg[512];
+  char *prev = pn_diag_capture(msg, sizeof msg);
+  int rc = pn_yyparse(scanner, &sub);
+  pn_diag_capture(prev, prev ? sizeof msg : 0);
+  root_ctx->active = outer;
+  for (int i = r.pos; i < r.n; i++) free_token(&r.t[i]);
+  for (int i = 0; i < sub.queue->n; i++) free_token(&sub.queue->t[sub.queue->head + i]);
+  free(sub.queue);
+  free(sub.braces);
+  pn_ast *node = NULL;
+  if (rc == 0 && msg[0] == '\0' && sub.root && sub.root->n == 1 && sub.root->items[0]->kind == PN_AST_MACRO) {
+    node = sub.root->items[0];
+    free(name);
+  } else {
+    /* defined all the same (op 1, a: why); a call reports the problem */
+    char *why = strdup(msg[0] ? msg : "its text is not a macro body");
+    if (!why) { perror("penumbra"); exit(3); }
+    node = pn_ast_named(PN_AST_MACRO, name, pn_ast_string(PN_AST_STRING, why, first->loc), NULL, first->loc);
+    node->op = 1;
+  }
+  free(r.t);
+  return node;
 }
 
 /* After an #if: read the condition and what follows; rewrite when it is the idiom. */
@@ -78,12 +161,23 @@ static void lookahead_if(pn_lexctx *ctx, yyscan_t scanner) {
 }
 
 int pn_yylex(PN_YYSTYPE *lval, PN_YYLTYPE *lloc, yyscan_t scanner) {
-  pn_lexctx *ctx = pn_yyget_extra(scanner);
+  pn_lexctx *ctx = pn_yyget_extra(scanner)->active;
   struct pn_tokq *q = ctx->queue;
   if (q->n == 0) {
     q->head = 0;
-    if (queue_read(ctx, scanner, &q->t[0]) == IF) lookahead_if(ctx, scanner);
-    else q->n = 1;
+    int tok = queue_read(ctx, scanner, &q->t[0]);
+    if (tok == IF) {
+      lookahead_if(ctx, scanner);
+    } else if (tok == MACRO && !(ctx->replay && ctx->replay->pos == 1)) {
+      /* (a macro's own parse starts with its #macro: that one is read as usual) */
+      pn_loc at = q->t[0].loc;
+      q->t[0].val.node = parse_macro(ctx, scanner, &q->t[0]);
+      q->t[0].tok = MACRODEF;
+      q->t[0].loc = at;
+      q->n = 1;
+    } else {
+      q->n = 1;
+    }
   }
   qtok *t = &q->t[q->head++];
   q->n--;
@@ -96,6 +190,7 @@ pn_ast *pn_parse_source(const pn_source *src) {
   pn_lexctx ctx = {0};
   yyscan_t scanner;
   ctx.src = src;
+  ctx.active = &ctx;
   ctx.queue = calloc(1, sizeof *ctx.queue);
   if (!ctx.queue) { perror("penumbra"); exit(3); }
   if (pn_yylex_init_extra(&ctx, &scanner) != 0) { perror("penumbra"); exit(3); }
@@ -104,10 +199,8 @@ pn_ast *pn_parse_source(const pn_source *src) {
   int rc = pn_yyparse(scanner, &ctx);
   pn_yylex_destroy(scanner);
   free(ctx.braces);
-  for (int i = 0; i < ctx.queue->n; i++) {   /* tokens read ahead but never parsed */
-    qtok *t = &ctx.queue->t[ctx.queue->head + i];
-    if (t->tok == STRING || t->tok == IDENT || t->tok == BADDIRECTIVE) free(t->val.str);
-  }
+  for (int i = 0; i < ctx.queue->n; i++)   /* tokens read ahead but never parsed */
+    free_token(&ctx.queue->t[ctx.queue->head + i]);
   free(ctx.queue);
   if (rc != 0 || pn_diag_errors() > errors_before) return NULL;
   return ctx.root;

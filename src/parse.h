@@ -6,7 +6,8 @@
 #include "source.h"
 
 /* Shared by the scanner and the parser of one file. */
-typedef struct pn_lexctx {
+typedef struct pn_lexctx pn_lexctx;
+struct pn_lexctx {
   const pn_source *src;  /* the file being read */
   int offset;            /* byte offset of the next token */
   int *braces;           /* offsets of the '{' not yet closed */
@@ -15,8 +16,10 @@ typedef struct pn_lexctx {
   int comment_start;     /* offset of the outermost open comment */
   int lex_errors;        /* errors the scanner reported itself */
   struct pn_tokq *queue; /* tokens read ahead by the idiom rewrite (parse.c) */
+  struct pn_replay *replay;  /* a macro's tokens being parsed on their own (parse.c), or NULL */
+  struct pn_lexctx *active;  /* the context the parser reads from now (this one, or a macro's) */
   pn_ast *root;          /* result */
-} pn_lexctx;
+};
 
 /* Parse a whole file; NULL after reporting diagnostics on a syntax error. */
 pn_ast *pn_parse_source(const pn_source *src);

@@ -182,7 +182,9 @@ typedef enum pn_shape_kind {
   PN_SHAPE_UNION,           /* children */
   PN_SHAPE_MERGE,           /* children; interior surfaces removed */
   PN_SHAPE_INTERSECTION,    /* children */
-  PN_SHAPE_DIFFERENCE       /* children: the first minus the others */
+  PN_SHAPE_DIFFERENCE,      /* children: the first minus the others */
+  PN_SHAPE_QUADRIC          /* p: A..J of A x² + B y² + C z² + D xy + E xz + F yz + G x + H y
+                               + I z + J = 0; inside where the sum is negative */
 } pn_shape_kind;
 /* CSG nodes keep an identity xform: the evaluator pushes their transformations (and those of
  * their textures and clipped_by objects) down into the children, so leaves are in world space.

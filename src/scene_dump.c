@@ -7,9 +7,9 @@
 
 static const char *const shape_names[] = {
   "sphere", "plane", "box", "cylinder", "cone", "torus", "disc", "triangle", "smooth_triangle",
-  "polygon", "mesh", "union", "merge", "intersection", "difference",
+  "polygon", "mesh", "union", "merge", "intersection", "difference", "quadric",
 };
-static const int shape_nparams[] = {4, 4, 6, 7, 8, 2, 8, 9, 18, 0, 0, 0, 0, 0, 0};
+static const int shape_nparams[] = {4, 4, 6, 7, 8, 2, 8, 9, 18, 0, 0, 0, 0, 0, 0, 10};
 
 static const char *const pattern_names[] = {
   "color", "checker", "hexagon", "brick", "gradient", "radial", "onion", "leopard", "spiral1",
@@ -231,7 +231,7 @@ static void object(FILE *f, const pn_object *o, int depth) {
   if (o->has_xform) xform(f, &o->xform);
   if (!o->n_children) motion(f, o->motion);
   fputc('\n', f);
-  bool csg = o->n_children > 0 || o->shape >= PN_SHAPE_UNION;
+  bool csg = o->n_children > 0 || (o->shape >= PN_SHAPE_UNION && o->shape <= PN_SHAPE_DIFFERENCE);
   if (o->texture && !csg) texture(f, o->texture, depth + 1);
   if (o->interior && !csg) {
     indent(f, depth + 1);

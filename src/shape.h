@@ -25,6 +25,7 @@ typedef struct pn_hit {
   const pn_object *obj;   /* the leaf object hit (for CSG: the child whose surface it is) */
   int face;               /* MESH: the face index; -1 for other shapes */
   double u, v;            /* triangles and meshes: barycentric coordinates of corners 1 and 2 */
+  double time;            /* the ray's time (set by pn_trace_query): where a moving object was */
 } pn_hit;
 
 typedef struct pn_shape_ops {
@@ -57,6 +58,7 @@ extern const pn_shape_ops pn_shape_triangle_ops;
 extern const pn_shape_ops pn_shape_smooth_triangle_ops;
 extern const pn_shape_ops pn_shape_polygon_ops;
 extern const pn_shape_ops pn_shape_mesh_ops;
+extern const pn_shape_ops pn_shape_quadric_ops;
 
 /* The operations of a primitive kind; NULL for CSG and unknown kinds. */
 static inline const pn_shape_ops *pn_shape_ops_of(pn_shape_kind kind) {
@@ -72,6 +74,7 @@ static inline const pn_shape_ops *pn_shape_ops_of(pn_shape_kind kind) {
   case PN_SHAPE_SMOOTH_TRIANGLE: return &pn_shape_smooth_triangle_ops;
   case PN_SHAPE_POLYGON: return &pn_shape_polygon_ops;
   case PN_SHAPE_MESH: return &pn_shape_mesh_ops;
+  case PN_SHAPE_QUADRIC: return &pn_shape_quadric_ops;
   default: return NULL;
   }
 }

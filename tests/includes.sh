@@ -9,8 +9,8 @@ if [ ! -f "$incdir/colors.inc" ]; then
 fi
 cd "$scratch"
 for inc in colors.inc textures.inc metals.inc golds.inc glass.inc woods.inc woodmaps.inc \
-    stones.inc stones1.inc stones2.inc finish.inc consts.inc math.inc transforms.inc skies.inc \
-    rand.inc strings.inc arrays.inc; do
+    stones.inc stones1.inc stones2.inc finish.inc shapes.inc consts.inc math.inc transforms.inc \
+    skies.inc rand.inc strings.inc arrays.inc; do
   printf '#version 3.7;\n#include "colors.inc"\n#include "%s"\n' "$inc" > "inc.pov"
   if "$PENUMBRA" --dump-scene inc.pov > /dev/null 2> err.txt; then ok "$inc evaluates"
   else not_ok "$inc: $(head -n 3 err.txt)"; fi
