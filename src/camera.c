@@ -14,7 +14,7 @@ void pn_camera_setup(pn_camera_rig *rig, const pn_camera *cam, int width, int he
   rig->axis = pn_v3_norm(cam->direction);
   rig->lens_u = pn_v3_norm(cam->right);
   rig->lens_v = pn_v3_norm(cam->up);
-  rig->lens_radius = cam->aperture > 0.0 ? 0.5 * cam->aperture : 0.0;
+  rig->lens_radius = cam->aperture > 0.0 ? 0.25 * cam->aperture : 0.0;   /* as POV-Ray 3.7 */
   double fd = pn_v3_dot(pn_v3_sub(cam->focal_point, cam->location), rig->axis);
   rig->focal_dist = fd > 0.0 ? fd : pn_v3_len(cam->direction);
   rig->motion = pn_motion_is_static(cam->motion) ? NULL : cam->motion;

@@ -18,7 +18,7 @@ typedef struct pn_camera_rig {
   pn_vec3 up;          /* full image height */
   double inv_width;    /* 1 / image width in pixels */
   double inv_height;   /* 1 / image height in pixels */
-  double lens_radius;  /* aperture / 2 (0: pinhole) */
+  double lens_radius;  /* aperture / 4 (0: pinhole): POV-Ray 3.7 blurs that much */
   double focal_dist;   /* distance of the plane in focus along the unit direction */
   pn_vec3 lens_u, lens_v;  /* unit right and up: the lens plane's axes */
   pn_vec3 axis;        /* unit direction */
@@ -37,7 +37,9 @@ void pn_camera_setup(pn_camera_rig *rig, const pn_camera *cam, int width, int he
 pn_ray pn_camera_ray(const pn_camera_rig *rig, double sx, double sy, double time);
 
 /* The same through a thin lens: (lu, lv) in [0,1)² is mapped to the lens disc of radius
- * aperture/2 (concentric map, area preserving); the ray starts at that lens point and passes
+ * aperture/4 (concentric map, area preserving) — measured against POV-Ray 3.7, whose blur
+ * circle for a point at distance z with the focus at f is (aperture/2)·|f - z|/z wide on the
+ * plane in focus; the ray starts at that lens point and passes
  * through the point where the pinhole ray meets the plane in focus (perpendicular to the
  * direction through focal_point). A zero aperture gives exactly pn_camera_ray. */
 pn_ray pn_camera_ray_lens(const pn_camera_rig *rig, double sx, double sy, double lu, double lv,
