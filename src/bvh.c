@@ -68,6 +68,7 @@ typedef struct builder {
   size_t n_nodes;
   int max_leaf;
   float leaf_below;           /* ranges this small (or smaller) always become leaves */
+  size_t all_axes_above;      /* ranges this large bin all three axes, smaller the widest */
 } builder;
 
 static void bounds_clear(bounds *b) {
@@ -140,13 +141,10 @@ typedef struct split {
 /* The best SAH split of g along its widest centroid extent (a third of the work of all three
  * axes, nearly the same trees): false when the centroids have no extent. The sides' bounds come
  * from the bins, so partitioning need not recompute them. */
-static bool best_split(const builder *bd, const range *g, split *sp) {
+static bool split_axis(const builder *bd, const range *g, int a, split *sp) {
   int nb = g->count < N_BINS ? (int)g->count : N_BINS;
   bounds bin[N_BINS], acc[N_BINS];
   uint32_t bn[N_BINS];
-  int a = 0;
-  for (int k = 1; k < 3; k++)
-    if (g->b.chi[k] - g->b.clo[k] > g->b.chi[a] - g->b.clo[a]) a = k;
   float ext = g->b.chi[a] - g->b.clo[a], cmin = g->b.clo[a];
   if (!(ext > 0.0f)) return false;
   float scale = (float)nb * (1.0f - 1e-6f) / ext;
@@ -185,6 +183,19 @@ static bool best_split(const builder *bd, const range *g, split *sp) {
   sp->right.b = acc[sp->split];
   sp->right.count = g->count - sp->left.count;
   return true;
+}
+
+static bool best_split(const builder *bd, const range *g, split *sp) {
+  int wide = 0;
+  for (int k = 1; k < 3; k++)
+    if (g->b.chi[k] - g->b.clo[k] > g->b.chi[wide] - g->b.clo[wide]) wide = k;
+  bool ok = split_axis(bd, g, wide, sp);
+  if (g->count < bd->all_axes_above) return ok;
+  for (int a = 0; a < 3; a++) {
+    split c;
+    if (a != wide && split_axis(bd, g, a, &c) && (!ok || c.cost < sp->cost)) { *sp = c; ok = true; }
+  }
+  return ok;
 }
 
 static uint32_t new_leaf(builder *bd, const range *g) {
@@ -358,7 +369,7 @@ int pn_bvh_build(pn_bvh *bvh, const double *box, size_t n, int max_leaf) {
   if (n >= (1u << 28)) return -1;
   if (max_leaf < 1) max_leaf = 1;
   if (max_leaf > PN_BVH_MAX_LEAF) max_leaf = PN_BVH_MAX_LEAF;
-  builder bd = {alloc64(n * sizeof(rec)), NULL, 0, max_leaf, 0.0f};
+  builder bd = {alloc64(n * sizeof(rec)), NULL, 0, max_leaf, 0.0f, 0};
   if (!bd.r) return -1;
   for (size_t i = 0; i < n; i++) {
     round_box(&bd.r[i], box + 6 * i);
@@ -405,27 +416,46 @@ void pn_bvh_ray_init(pn_bvh_ray *r, const pn_ray *ray) {
   r->inv[3] = r->org[3] = r->dir[3] = 0.0f;
 }
 
+/* A ray as the node test holds it through a traversal: broadcast origin and reciprocal
+ * direction, and byte offsets into pn_bvh_node.b of the near and far planes per axis. */
+typedef struct tray {
+#if defined(__SSE2__)
+  __m128 o[3], inv[3];
+#endif
+  const pn_bvh_ray *r;
+  size_t near[3], far[3];
+} tray;
+
+static inline void tray_init(tray *t, const pn_bvh_ray *r) {
+  t->r = r;
+  for (int a = 0; a < 3; a++) {
+#if defined(__SSE2__)
+    t->o[a] = _mm_set1_ps(r->org[a]);
+    t->inv[a] = _mm_set1_ps(r->inv[a]);
+#endif
+    t->near[a] = (size_t)r->near[a] * 4 * sizeof(float);
+    t->far[a] = (size_t)r->far[a] * 4 * sizeof(float);
+  }
+}
+
 /* Slab test of a node's four boxes against (tmin, tmax): a bit mask of the hit children, and
  * their entry distances. */
-static inline int node_test(const pn_bvh_node *n, const pn_bvh_ray *r, float tmin, float tmax,
+static inline int node_test(const pn_bvh_node *n, const tray *t, float tmin, float tmax,
                             float tnear[4]) {
 #if defined(__SSE2__)
-  __m128 ox = _mm_set1_ps(r->org[0]), oy = _mm_set1_ps(r->org[1]), oz = _mm_set1_ps(r->org[2]);
-  __m128 ix = _mm_set1_ps(r->inv[0]), iy = _mm_set1_ps(r->inv[1]), iz = _mm_set1_ps(r->inv[2]);
-  __m128 t0 = _mm_max_ps(
-      _mm_max_ps(_mm_mul_ps(_mm_sub_ps(_mm_load_ps(n->b[r->near[0]]), ox), ix),
-                 _mm_mul_ps(_mm_sub_ps(_mm_load_ps(n->b[r->near[1]]), oy), iy)),
-      _mm_max_ps(_mm_mul_ps(_mm_sub_ps(_mm_load_ps(n->b[r->near[2]]), oz), iz),
-                 _mm_set1_ps(tmin)));
-  __m128 t1 = _mm_min_ps(
-      _mm_min_ps(_mm_mul_ps(_mm_sub_ps(_mm_load_ps(n->b[r->far[0]]), ox), ix),
-                 _mm_mul_ps(_mm_sub_ps(_mm_load_ps(n->b[r->far[1]]), oy), iy)),
-      _mm_min_ps(_mm_mul_ps(_mm_sub_ps(_mm_load_ps(n->b[r->far[2]]), oz), iz),
-                 _mm_set1_ps(tmax)));
+  const char *b = (const char *)n->b;
+#define PLANE(off, a) _mm_mul_ps(_mm_sub_ps(_mm_load_ps((const float *)(b + (off))), t->o[a]), \
+                                 t->inv[a])
+  __m128 t0 = _mm_max_ps(_mm_max_ps(PLANE(t->near[0], 0), PLANE(t->near[1], 1)),
+                         _mm_max_ps(PLANE(t->near[2], 2), _mm_set1_ps(tmin)));
+  __m128 t1 = _mm_min_ps(_mm_min_ps(PLANE(t->far[0], 0), PLANE(t->far[1], 1)),
+                         _mm_min_ps(PLANE(t->far[2], 2), _mm_set1_ps(tmax)));
+#undef PLANE
   t1 = _mm_mul_ps(t1, _mm_set1_ps(ROBUST_FAR));
   _mm_storeu_ps(tnear, t0);
   return _mm_movemask_ps(_mm_cmple_ps(t0, t1));
 #else
+  const pn_bvh_ray *r = t->r;
   int mask = 0;
   for (int k = 0; k < 4; k++) {
     float t0 = tmin, t1 = tmax;
@@ -461,12 +491,28 @@ typedef bool (*leaf_fn)(void *, uint32_t, uint32_t, const pn_bvh_ray *, double, 
 
 /* Descend from node `code`, near child first: the farther hit children are pushed, the
  * nearest returned (PN_BVH_EMPTY when the node's boxes are all missed). */
-static ALWAYS_INLINE uint32_t visit(const pn_bvh_node *nodes, uint32_t code, const pn_bvh_ray *r,
-                                    float ftmin, float ftmax, stack_entry *stack, int *sp) {
+static ALWAYS_INLINE uint32_t visit(const pn_bvh_node *nodes, const pn_bvh_tri *tris,
+                                    uint32_t code, const tray *r, float ftmin, float ftmax,
+                                    stack_entry *stack, int *sp) {
   float tn[4];
   int mask = node_test(&nodes[code], r, ftmin, ftmax, tn);
   const uint32_t *ch = nodes[code].child;
   if (mask == 0) return PN_BVH_EMPTY;
+#if defined(__SSE2__)
+  /* fetch every hit inner child at once: the misses overlap instead of queueing */
+  for (int m = mask; m; m &= m - 1) {
+    uint32_t c = ch[__builtin_ctz((unsigned)m)];
+    if (!(c & PN_BVH_LEAF)) {
+      _mm_prefetch((const char *)&nodes[c], _MM_HINT_T0);
+      _mm_prefetch((const char *)&nodes[c] + 64, _MM_HINT_T0);
+    } else if (tris) {   /* a mesh leaf: its triangles, up to 160 bytes */
+      const char *t = (const char *)&tris[(c & ~PN_BVH_LEAF) >> 3];
+      _mm_prefetch(t, _MM_HINT_T0);
+      _mm_prefetch(t + 64, _MM_HINT_T0);
+      _mm_prefetch(t + 128, _MM_HINT_T0);
+    }
+  }
+#endif
   int k0 = __builtin_ctz((unsigned)mask);
   mask &= mask - 1;
   if (mask == 0) return ch[k0];
@@ -494,16 +540,19 @@ static ALWAYS_INLINE uint32_t visit(const pn_bvh_node *nodes, uint32_t code, con
 }
 
 /* Nearest-hit traversal, generic in the leaf test (inlined into its users). */
-static ALWAYS_INLINE bool traverse_nearest(const pn_bvh_node *nodes, uint32_t root,
+static ALWAYS_INLINE bool traverse_nearest(const pn_bvh_node *nodes, const pn_bvh_tri *tris,
+                                           uint32_t root,
                                            const pn_bvh_ray *r, double tmin, double *tmax,
                                            leaf_fn leaf, void *ctx) {
   stack_entry stack[STACK_SIZE];
   int sp = 0;
+  tray tr;
+  tray_init(&tr, r);
   bool found = false;
   float ftmin = f_down(tmin), ftmax = f_up(*tmax);
   uint32_t code = root;
   for (;;) {
-    while (!(code & PN_BVH_LEAF)) code = visit(nodes, code, r, ftmin, ftmax, stack, &sp);
+    while (!(code & PN_BVH_LEAF)) code = visit(nodes, tris, code, &tr, ftmin, ftmax, stack, &sp);
     if (code != PN_BVH_EMPTY) {
       uint32_t first = (code & ~PN_BVH_LEAF) >> 3, count = (code & 7) + 1;
       if (leaf(ctx, first, count, r, tmin, tmax)) {
@@ -521,15 +570,18 @@ static ALWAYS_INLINE bool traverse_nearest(const pn_bvh_node *nodes, uint32_t ro
 
 /* Any-hit traversal: the same order (near first finds an occluder sooner), stops at the first
  * leaf that reports a hit. */
-static ALWAYS_INLINE bool traverse_any(const pn_bvh_node *nodes, uint32_t root,
+static ALWAYS_INLINE bool traverse_any(const pn_bvh_node *nodes, const pn_bvh_tri *tris,
+                                       uint32_t root,
                                        const pn_bvh_ray *r, double tmin, double tmax,
                                        leaf_fn leaf, void *ctx) {
   stack_entry stack[STACK_SIZE];
   int sp = 0;
+  tray tr;
+  tray_init(&tr, r);
   float ftmin = f_down(tmin), ftmax = f_up(tmax);
   uint32_t code = root;
   for (;;) {
-    while (!(code & PN_BVH_LEAF)) code = visit(nodes, code, r, ftmin, ftmax, stack, &sp);
+    while (!(code & PN_BVH_LEAF)) code = visit(nodes, tris, code, &tr, ftmin, ftmax, stack, &sp);
     if (code != PN_BVH_EMPTY) {
       uint32_t first = (code & ~PN_BVH_LEAF) >> 3, count = (code & 7) + 1;
       double tm = tmax;
@@ -565,14 +617,14 @@ bool pn_bvh_nearest(const pn_bvh *bvh, const pn_bvh_ray *r, double tmin, double 
                     pn_bvh_leaf_fn leaf, void *ctx) {
   if (bvh->root == PN_BVH_EMPTY) return false;
   generic_ctx g = {bvh, leaf, ctx, false};
-  return traverse_nearest(bvh->nodes, bvh->root, r, tmin, tmax, generic_leaf, &g);
+  return traverse_nearest(bvh->nodes, NULL, bvh->root, r, tmin, tmax, generic_leaf, &g);
 }
 
 bool pn_bvh_any(const pn_bvh *bvh, const pn_bvh_ray *r, double tmin, double tmax,
                 pn_bvh_leaf_fn leaf, void *ctx) {
   if (bvh->root == PN_BVH_EMPTY) return false;
   generic_ctx g = {bvh, leaf, ctx, true};
-  return traverse_any(bvh->nodes, bvh->root, r, tmin, tmax, generic_leaf, &g);
+  return traverse_any(bvh->nodes, NULL, bvh->root, r, tmin, tmax, generic_leaf, &g);
 }
 
 /* ---- triangle meshes */
@@ -610,7 +662,7 @@ int pn_bvh_mesh_build(pn_bvh_mesh *m, const pn_vec3 *vert, const int *idx, size_
   if (!m->tris) return -1;
   if (n == 0) return 0;
   /* leaves of up to four, one SIMD test: a range of four or fewer is always a leaf */
-  builder bd = {alloc64(n * sizeof(rec)), NULL, 0, 4, 4.0f};
+  builder bd = {alloc64(n * sizeof(rec)), NULL, 0, 4, 4.0f, SIZE_MAX};
   if (!bd.r) { free(m->tris); m->tris = NULL; return -1; }
   mesh_recs(bd.r, &m->bvh, vert, idx, n);
   if (build_tree(&m->bvh, &bd, n) != 0) { free(m->tris); m->tris = NULL; return -1; }
@@ -671,8 +723,8 @@ static inline bool tri_test(const pn_bvh_tri *tr, const pn_ray *ray, double tmin
  * several times the error the few roundings of each quantity can add, the float ray's own
  * rounding included), so that a triangle is dropped only when the double test surely misses
  * it. Lanes whose determinant's sign is unsure, or that overflow, are kept. */
-static inline int tri_filter(const pn_bvh_tri *tris, uint32_t first, uint32_t count,
-                             const pn_bvh_ray *r, float ftmin, float ftmax) {
+static ALWAYS_INLINE int tri_filter(const pn_bvh_tri *tris, uint32_t first, uint32_t count,
+                                    const pn_bvh_ray *r, float ftmin, float ftmax) {
   const pn_bvh_tri *t0 = &tris[first], *t1 = &tris[first + (count > 1)];
   const pn_bvh_tri *t2 = &tris[first + (count > 2 ? 2 : 0)];
   const pn_bvh_tri *t3 = &tris[first + (count > 3 ? 3 : 0)];
@@ -772,11 +824,11 @@ bool pn_bvh_mesh_nearest(const pn_bvh_mesh *m, const pn_bvh_ray *r, double tmin,
                          pn_bvh_tri_hit *hit) {
   if (m->bvh.root == PN_BVH_EMPTY) return false;
   mesh_ctx c = {m, hit};
-  return traverse_nearest(m->bvh.nodes, m->bvh.root, r, tmin, &tmax, mesh_leaf, &c);
+  return traverse_nearest(m->bvh.nodes, m->tris, m->bvh.root, r, tmin, &tmax, mesh_leaf, &c);
 }
 
 bool pn_bvh_mesh_any(const pn_bvh_mesh *m, const pn_bvh_ray *r, double tmin, double tmax) {
   if (m->bvh.root == PN_BVH_EMPTY) return false;
   mesh_ctx c = {m, NULL};
-  return traverse_any(m->bvh.nodes, m->bvh.root, r, tmin, tmax, mesh_leaf, &c);
+  return traverse_any(m->bvh.nodes, m->tris, m->bvh.root, r, tmin, tmax, mesh_leaf, &c);
 }
