@@ -72,7 +72,8 @@ grammar/libpenumbra_a-scanner.$(OBJEXT): CFLAGS += -Wno-unused-function -Wno-sig
 # unit tests, by area (each area adds its own programs to its line)
 FRONT_TESTS = tests/unit/test_options
 CORE_TESTS = tests/unit/test_math
-GEOM_TESTS = tests/unit/test_render tests/unit/test_shapes tests/unit/test_bvh
+GEOM_TESTS = tests/unit/test_render tests/unit/test_shapes tests/unit/test_bvh \
+	tests/unit/test_motion_trace
 SHADING_TESTS = tests/unit/test_shading tests/unit/test_patterns
 SAMPLING_TESTS = tests/unit/test_sampler
 IMAGE_TESTS = tests/unit/test_image
@@ -85,6 +86,7 @@ tests_unit_test_sampler_SOURCES = tests/unit/test_sampler.c tests/unit/check.h
 tests_unit_test_render_SOURCES = tests/unit/test_render.c tests/unit/check.h
 tests_unit_test_shapes_SOURCES = tests/unit/test_shapes.c tests/unit/check.h
 tests_unit_test_bvh_SOURCES = tests/unit/test_bvh.c tests/unit/check.h
+tests_unit_test_motion_trace_SOURCES = tests/unit/test_motion_trace.c tests/unit/check.h
 tests_unit_test_shading_SOURCES = tests/unit/test_shading.c tests/unit/check.h
 tests_unit_test_patterns_SOURCES = tests/unit/test_patterns.c tests/unit/check.h
 

@@ -1,8 +1,10 @@
-/* trace.c — the prepared scene (object trees, their bounds, the top-level BVH) and the
- * nearest-hit and shadow queries over it. */
+/* trace.c — the prepared scene (object trees, their bounds — for moving objects over the
+ * whole shutter —, the top-level BVH) and the nearest-hit and shadow queries over it, moving
+ * objects tested at the ray's time. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include "motion.h"
 #include "trace.h"
 #include "xform.h"
 
@@ -50,6 +52,10 @@ int pn_render_scene_init(pn_render_scene *rs, const pn_scene *scene) {
       return -1;
     }
     ro->bounded = pn_csg_bounds(&ro->node, &ro->lo, &ro->hi);
+    if (obj->motion && !pn_motion_is_static(obj->motion)) {
+      ro->motion = obj->motion;   /* bounded once, over the whole sweep */
+      if (ro->bounded) pn_motion_bounds(ro->motion, ro->lo, ro->hi, &ro->lo, &ro->hi);
+    }
     if (!(obj->flags & PN_OBJ_NO_SHADOW)) rs->n_casters++;
   }
   if (build_bvh(rs) != 0) {
@@ -78,12 +84,28 @@ typedef struct query {
   pn_hit *hit;         /* nearest hit so far (nearest queries) */
 } query;
 
+/* The ray as a moving object sees it: carried back by W(time)⁻¹ into where the object stands
+ * at the shutter's opening (into *buf); static objects see the ray itself. */
+static inline const pn_ray *object_ray(const pn_render_object *ro, const pn_ray *ray,
+                                       pn_ray *buf) {
+  if (!ro->motion) return ray;
+  pn_xform w;
+  pn_motion_world(ro->motion, ray->time, &w);
+  buf->org = pn_xform_inv_point(&w, ray->org);
+  buf->dir = pn_xform_inv_vector(&w, ray->dir);
+  buf->time = ray->time;
+  return buf;
+}
+
 static bool nearest_leaf(void *ctx, uint32_t prim, const pn_bvh_ray *r, double tmin,
                          double *tmax) {
   query *q = ctx;
   const pn_render_object *ro = &q->rs->objects[prim];
   if (ro->flags & q->skip) return false;
-  if (!pn_csg_intersect(&ro->node, &r->ray, tmin, *tmax, q->hit)) return false;
+  pn_ray buf;
+  if (!pn_csg_intersect(&ro->node, object_ray(ro, &r->ray, &buf), tmin, *tmax, q->hit))
+    return false;
+  q->hit->time = r->ray.time;
   *tmax = q->hit->t;
   return true;
 }
@@ -93,7 +115,8 @@ static bool any_leaf(void *ctx, uint32_t prim, const pn_bvh_ray *r, double tmin,
   query *q = ctx;
   const pn_render_object *ro = &q->rs->objects[prim];
   if (ro->flags & q->skip) return false;
-  return pn_csg_occluded(&ro->node, &r->ray, tmin, *tmax);
+  pn_ray buf;
+  return pn_csg_occluded(&ro->node, object_ray(ro, &r->ray, &buf), tmin, *tmax);
 }
 
 bool pn_trace_query(const pn_render_scene *rs, const pn_ray *ray, double tmin, double tmax,
@@ -124,11 +147,28 @@ bool pn_trace_occluded(const pn_render_scene *rs, const pn_ray *ray, double tmin
   return pn_bvh_any(&rs->bvh, &r, tmin, tmax, any_leaf, &q);
 }
 
+static bool moving(const pn_object *obj) {
+  return obj && obj->motion && !pn_motion_is_static(obj->motion);
+}
+
+void pn_trace_hit_xform(const pn_hit *hit, pn_xform *out) {
+  const pn_object *obj = hit->obj;
+  if (obj && obj->has_xform) *out = obj->xform;
+  else pn_xform_identity(out);
+  if (moving(obj)) {
+    pn_xform w;
+    pn_motion_world(obj->motion, hit->time, &w);
+    pn_xform_then(out, &w);
+  }
+}
+
 double pn_trace_hit_error(const pn_hit *hit) {
   const pn_object *obj = hit->obj;
-  if (!obj || !obj->has_xform) return hit->err;
+  if (!obj || (!obj->has_xform && !moving(obj))) return hit->err;
+  pn_xform x;
+  pn_trace_hit_xform(hit, &x);
   /* |M e| <= max row sum * e, plus the rounding of the transform itself */
-  const double (*m)[4] = obj->xform.m;
+  const double (*m)[4] = x.m;
   double norm = 0.0, mag = 0.0;
   for (int i = 0; i < 3; i++) {
     norm = fmax(norm, fabs(m[i][0]) + fabs(m[i][1]) + fabs(m[i][2]));

@@ -3,6 +3,12 @@
  *
  * All intersection goes through these queries. The prepared scene is immutable once built and
  * shared by all threads; queries allocate nothing.
+ *
+ * Motion blur: an object with a motion { } block (pn_object.motion, see scene.h and motion.h)
+ * is where W(s) ∘ xform puts it at s = ray->time (W(s) = pn_motion_world). Its BVH box is a
+ * conservative bound of the whole sweep over the shutter (pn_motion_bounds), computed once when
+ * the scene is prepared; each ray meeting it is carried back by W(s)⁻¹ (t unchanged, since
+ * the direction is not renormalised) and tested against the object as it stands at s = 0.
  */
 #ifndef PN_TRACE_H
 #define PN_TRACE_H
@@ -26,6 +32,8 @@ typedef struct pn_render_object {
   pn_csg_node node;           /* its primitive or CSG tree */
   pn_vec3 lo, hi;             /* world-space bounds; valid when bounded */
   bool bounded;               /* false: infinite (a plane, an inverse): tested by every ray */
+  const pn_motion *motion;    /* non-NULL: it moves over the shutter (obj->motion, not static);
+                                 lo, hi then bound the whole sweep */
   unsigned flags;             /* obj->flags (no_shadow, no_image, no_reflection) */
 } pn_render_object;
 
@@ -47,8 +55,9 @@ int pn_render_scene_init(pn_render_scene *rs, const pn_scene *scene);
 void pn_render_scene_free(pn_render_scene *rs);
 
 /* The nearest hit along a world-space ray with tmin < t < tmax among the objects none of
- * whose flags are in skip (e.g. PN_OBJ_NO_REFLECTION for reflected rays). hit->point and
- * hit->normal are in the object space of hit->obj. */
+ * whose flags are in skip (e.g. PN_OBJ_NO_REFLECTION for reflected rays), at the ray's time.
+ * hit->point and hit->normal are in the object space of hit->obj (pn_trace_hit_xform maps them
+ * to world space); hit->time is ray->time. */
 bool pn_trace_query(const pn_render_scene *rs, const pn_ray *ray, double tmin, double tmax,
                     unsigned skip, pn_hit *hit);
 /* Camera rays: pn_trace_query skipping no_image objects. */
@@ -57,7 +66,24 @@ bool pn_trace_nearest(const pn_render_scene *rs, const pn_ray *ray, double tmin,
 /* Whether any shadow-casting object lies along the ray with tmin < t < tmax. */
 bool pn_trace_occluded(const pn_render_scene *rs, const pn_ray *ray, double tmin, double tmax);
 
-/* The world-space rounding-error bound of a hit point: offset a new ray's origin by (a little
- * more than) this along the normal, away from the surface, to leave it without acne. */
+/* The transformation from hit->obj's object space to world space at the hit's time:
+ * obj->xform, after it W(hit->time) when the object moves. The world hit point is
+ * pn_xform_point(out, hit->point), the world normal pn_xform_normal(out, hit->normal). */
+void pn_trace_hit_xform(const pn_hit *hit, pn_xform *out);
+
+/* The world-space rounding-error bound of a hit point, an absolute distance: how far the
+ * computed world hit point (pn_xform_point of pn_trace_hit_xform, applied to hit->point) may be
+ * from the true surface. It is the object-space bound hit->err carried through the object's
+ * transform at the hit's time (its largest row sum; for moving objects W(s) ∘ xform), plus the
+ * rounding of that transform itself.
+ *
+ * Use: a secondary ray (reflection, refraction, shadow) leaving the hit starts at
+ *   p + n · (2 · pn_trace_hit_error(hit))   with n the unit world normal on the side the new
+ * ray leaves by (−n for refraction into the object) — then its origin is surely on that side
+ * and the ray cannot re-hit the surface it left at t ≈ 0 (no acne), while staying far closer
+ * than any fixed epsilon on small or distant objects. Trace it with tmin = 0 (or
+ * PN_SHADE_TMIN for camera-like rays); a shadow ray towards a light at distance d uses tmax =
+ * d minus the same offset. The bound grows with |hit point| and the transform's scale; it is
+ * cheap (no allocation, a few multiplies; moving objects re-evaluate W(s)). */
 double pn_trace_hit_error(const pn_hit *hit);
 #endif
