@@ -22,7 +22,7 @@ void pn_camera_setup(pn_camera_rig *rig, const pn_camera *cam, int width, int he
 
 /* Move a ray with the camera to time s. */
 static pn_ray moved(const pn_camera_rig *rig, pn_ray r) {
-  if (!rig->motion || r.time == 0.0) return r;
+  if (!rig->motion) return r;
   pn_xform w;
   pn_motion_world(rig->motion, r.time, &w);
   r.org = pn_xform_point(&w, r.org);

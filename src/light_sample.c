@@ -53,7 +53,7 @@ static void orient_axes(pn_vec3 c, pn_vec3 p, pn_vec3 *a1, pn_vec3 *a2) {
 
 const pn_light *pn_light_sample(const pn_light *L, pn_vec3 p, double u, double v, double time,
                                 pn_light_at *scratch) {
-  bool moves = !pn_motion_is_static(L->motion) && time != 0.0;
+  bool moves = !pn_motion_is_static(L->motion);
   bool area = pn_light_is_area(L);
   if (!moves && !area) return L;
   scratch->light = *L;

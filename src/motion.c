@@ -49,6 +49,7 @@ static bool op_is_identity(const pn_motion_op *op) {
 
 bool pn_motion_is_static(const pn_motion *m) {
   if (!m) return true;
+  if (!pn_xform_is_identity(&m->after)) return false;
   for (int i = 0; i < m->n_ops; i++)
     if (!op_is_identity(&m->ops[i])) return false;
   return true;
@@ -65,16 +66,11 @@ void pn_motion_local(const pn_motion *m, double s, pn_xform *out) {
 }
 
 void pn_motion_world(const pn_motion *m, double s, pn_xform *out) {
-  if (!m || s == 0.0) {
+  if (!m) {
     pn_xform_identity(out);
     return;
   }
-  pn_xform inv_after = m->after;
-  pn_xform_invert(&inv_after);
-  *out = inv_after;                 /* after⁻¹ … */
-  pn_xform mid;
-  pn_motion_local(m, s, &mid);
-  pn_xform_then(out, &mid);         /* … then M(s) … */
+  pn_motion_local(m, s, out);       /* M(s) … */
   pn_xform_then(out, &m->after);    /* … then after */
 }
 
@@ -91,14 +87,15 @@ void pn_motion_bounds(const pn_motion *m, pn_vec3 lo, pn_vec3 hi, pn_vec3 *out_l
   if (pn_motion_is_static(m)) return;
   pn_vec3 c[8], prev[8];
   corners(lo, hi, c);
-  for (int k = 0; k < 8; k++) prev[k] = c[k];
   double grow = 0.0;
-  for (int step = 1; step <= BOUND_STEPS; step++) {
+  *out_lo = pn_v3(INFINITY, INFINITY, INFINITY);
+  *out_hi = pn_v3(-INFINITY, -INFINITY, -INFINITY);
+  for (int step = 0; step <= BOUND_STEPS; step++) {
     pn_xform w;
     pn_motion_world(m, (double)step / BOUND_STEPS, &w);
     for (int k = 0; k < 8; k++) {
       pn_vec3 p = pn_xform_point(&w, c[k]);
-      grow = fmax(grow, pn_v3_len(pn_v3_sub(p, prev[k])));
+      if (step > 0) grow = fmax(grow, pn_v3_len(pn_v3_sub(p, prev[k])));
       prev[k] = p;
       *out_lo = pn_v3(fmin(out_lo->x, p.x), fmin(out_lo->y, p.y), fmin(out_lo->z, p.z));
       *out_hi = pn_v3(fmax(out_hi->x, p.x), fmax(out_hi->y, p.y), fmax(out_hi->z, p.z));

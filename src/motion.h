@@ -14,22 +14,25 @@
 #include "vec.h"
 #include "xform.h"
 
-/* true when m is NULL or moves nothing (no ops, or all of them identities). */
+/* true when m is NULL, or its ops are all identities and nothing comes after the block: the
+ * thing is where its own transform puts it at every instant. */
 bool pn_motion_is_static(const pn_motion *m);
 
 /* M(s): the block's own transformations at s, in the block's space (before `after`). */
 void pn_motion_local(const pn_motion *m, double s, pn_xform *out);
 
-/* W(s) = after ∘ M(s) ∘ after⁻¹: the world-space motion at s. A thing whose static world
- * transform is X (an object's xform, which is after ∘ … already) is at W(s) ∘ X at time s; a
- * world point p (a light's pos, the camera's location) is at W(s)(p). Textures that stay with
- * the object are evaluated at W(s)⁻¹(p). W(0) is the identity. NULL m: identity. */
+/* W(s) = after ∘ M(s): what a moving thing's own transform is followed by at s. The evaluator
+ * keeps the transformations written after the block out of the thing (an object's xform, a
+ * light's pos, the camera's vectors hold only what came before), so an object is at
+ * W(s) ∘ xform at time s and a light's point p at W(s)(p). W(0) = after. Textures of a moving
+ * object live in world space at the opening (after ∘ xform): evaluate them at
+ * after ∘ W(s)⁻¹ (p) for a world point p. NULL m: identity. */
 void pn_motion_world(const pn_motion *m, double s, pn_xform *out);
 
-/* Conservative world bounds of the box [lo, hi] (already in world space, i.e. under X) moved by
- * W(s) for every s in [0, 1]: the union of the moved box at 33 times, grown by the longest
- * step any corner makes between two of them (which bounds how far the path between those
- * times strays from its chord for these motions). */
+/* Conservative world bounds of the box [lo, hi] (in the thing's space before W, i.e. under
+ * its own xform) moved by W(s) for every s in [0, 1]: the union of the moved box at 33 times,
+ * grown by the longest step any corner makes between two of them (which bounds how far the
+ * path between those times strays from its chord for these motions). */
 void pn_motion_bounds(const pn_motion *m, pn_vec3 lo, pn_vec3 hi, pn_vec3 *out_lo,
                       pn_vec3 *out_hi);
 #endif

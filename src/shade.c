@@ -7,6 +7,7 @@
 #include "camera.h"        /* DRT: the sample time */
 #include "gloss.h"         /* DRT: blur_reflect, blur_refract */
 #include "light_sample.h"  /* DRT: area and moving lights */
+#include "motion.h"        /* DRT: moving objects */
 #include "normal.h"
 #include "shade.h"
 #include "texture.h"
@@ -445,9 +446,18 @@ static pn_rgb shade_hit(const pn_render_scene *rs, const pn_ray *ray, const pn_h
   s.obj = hit->obj;
   s.p = hit->point;
   pn_vec3 n = hit->normal;
+  pn_vec3 tex_p;   /* DRT: textures stay with a moving object (where it is at the opening) */
   if (s.obj->has_xform) {
     s.p = pn_xform_point(&s.obj->xform, s.p);
     n = pn_xform_normal(&s.obj->xform, n);
+  }
+  tex_p = s.p;
+  if (s.obj->motion) {   /* DRT: a moving object, where it is at the hit's time */
+    pn_xform w;
+    pn_motion_world(s.obj->motion, hit->time, &w);
+    tex_p = pn_xform_point(&s.obj->motion->after, s.p);
+    s.p = pn_xform_point(&w, s.p);
+    n = pn_xform_normal(&w, n);
   }
   n = pn_v3_norm(n);
   s.d = pn_v3_norm(ray->dir);
@@ -455,7 +465,7 @@ static pn_rgb shade_hit(const pn_render_scene *rs, const pn_ray *ray, const pn_h
   s.off = hit_offset(hit, s.p);
   s.n = s.entering ? n : pn_v3_neg(n);   /* face the incoming ray */
   pn_tex_part parts[PN_TEXTURE_MAX_PARTS];
-  int np = hit_parts(hit, s.p, parts, PN_TEXTURE_MAX_PARTS);
+  int np = hit_parts(hit, tex_p, parts, PN_TEXTURE_MAX_PARTS);
   pn_rgb col = pn_rgb_make(0, 0, 0);
   for (int i = 0; i < np; i++)
     col = pn_rgb_add(col, pn_rgb_mul(parts[i].weight, shade_part(rs, &s, &parts[i], st, ctx)));
