@@ -1,7 +1,7 @@
 /* bvh.c — building (binned SAH into a binary tree, the sides' bounds taken from the bins and
- * records partitioned in place, then collapsed to four children per node) and traversing (SSE
- * slab tests of four boxes, children visited near to far, a separate any-hit path) the 4-wide
- * BVH; plus its triangle-mesh specialisation (leaves of up to four triangles tested together by
+ * records partitioned in place, then collapsed to eight children per node) and traversing
+ * (slab tests of eight boxes, AVX2 chosen at run time else SSE, children visited near to far,
+ * every hit child prefetched, a separate any-hit path) the 8-wide BVH; plus its triangle-mesh specialisation (leaves of up to four triangles tested together by
  * a conservative float SIMD filter, the survivors in double). */
 #define _DEFAULT_SOURCE 1   /* madvise's MADV_HUGEPAGE */
 #include <float.h>
@@ -16,10 +16,20 @@
 #include <xmmintrin.h>
 #include <emmintrin.h>
 #endif
+#if defined(__x86_64__) && defined(__GNUC__)
+#include <immintrin.h>
+#endif
 
 #define N_BINS 16
 #define MAX_SAH_DEPTH 48     /* deeper than this: split in halves (bounds the stack) */
-#define STACK_SIZE 256       /* >= 3 * depth + 1 */
+#define STACK_SIZE 640       /* >= (PN_BVH_WIDTH - 1) * depth + 1: depth <= 48 + log2 n */
+#define ALWAYS_INLINE inline __attribute__((always_inline))
+/* AVX2 node tests, chosen at run time (the build assumes no more than SSE2) */
+#if defined(__x86_64__) && defined(__GNUC__)
+#define PN_HAVE_AVX2 1
+#else
+#define PN_HAVE_AVX2 0
+#endif
 #define ROBUST_FAR 1.0000005f  /* slab exits grow by a few float ulps (Ize 2013) */
 
 /* min and max as single instructions (fminf/fmaxf are library calls for their NaN rules) */
@@ -259,13 +269,15 @@ static uint32_t build_rec(builder *bd, const range *g, int depth) {
 
 static bool bnode_leaf(const bnode *n) { return (n->b & PN_BVH_LEAF) != 0; }
 
-/* Emit the 4-wide node for binary inner node bi; returns its index. */
+/* Emit the wide node for binary inner node bi (opening, while there is room, the inner child
+ * of largest area); returns its index. */
 static uint32_t collapse(const builder *bd, pn_bvh *out, uint32_t bi) {
+  enum { W = PN_BVH_WIDTH };
   uint32_t me = (uint32_t)out->n_nodes++;
   memset(out->nodes[me].spare, 0, sizeof out->nodes[me].spare);
-  uint32_t kids[4] = {bd->nodes[bi].a, bd->nodes[bi].b, 0, 0};
+  uint32_t kids[W] = {bd->nodes[bi].a, bd->nodes[bi].b};
   int nk = 2;
-  while (nk < 4) {   /* open the inner child with the largest area */
+  while (nk < W) {
     int pick = -1;
     float best = -1.0f;
     for (int k = 0; k < nk; k++) {
@@ -279,7 +291,7 @@ static uint32_t collapse(const builder *bd, pn_bvh *out, uint32_t bi) {
     kids[pick] = bd->nodes[opened].a;
     kids[nk++] = bd->nodes[opened].b;
   }
-  for (int k = 0; k < 4; k++) {
+  for (int k = 0; k < W; k++) {
     pn_bvh_node *n = &out->nodes[me];
     if (k >= nk) {
       for (int a = 0; a < 3; a++) { n->b[a][k] = INFINITY; n->b[a + 3][k] = -INFINITY; }
@@ -433,31 +445,35 @@ static inline void tray_init(tray *t, const pn_bvh_ray *r) {
     t->o[a] = _mm_set1_ps(r->org[a]);
     t->inv[a] = _mm_set1_ps(r->inv[a]);
 #endif
-    t->near[a] = (size_t)r->near[a] * 4 * sizeof(float);
-    t->far[a] = (size_t)r->far[a] * 4 * sizeof(float);
+    t->near[a] = (size_t)r->near[a] * PN_BVH_WIDTH * sizeof(float);
+    t->far[a] = (size_t)r->far[a] * PN_BVH_WIDTH * sizeof(float);
   }
 }
 
-/* Slab test of a node's four boxes against (tmin, tmax): a bit mask of the hit children, and
- * their entry distances. */
+/* Slab test of a node's boxes against (tmin, tmax): a bit mask of the hit children, and their
+ * entry distances. SSE: two halves of four. */
 static inline int node_test(const pn_bvh_node *n, const tray *t, float tmin, float tmax,
-                            float tnear[4]) {
+                            float tnear[PN_BVH_WIDTH]) {
 #if defined(__SSE2__)
   const char *b = (const char *)n->b;
+  int mask = 0;
+  for (int h = 0; h < PN_BVH_WIDTH; h += 4, b += 16) {
 #define PLANE(off, a) _mm_mul_ps(_mm_sub_ps(_mm_load_ps((const float *)(b + (off))), t->o[a]), \
                                  t->inv[a])
-  __m128 t0 = _mm_max_ps(_mm_max_ps(PLANE(t->near[0], 0), PLANE(t->near[1], 1)),
-                         _mm_max_ps(PLANE(t->near[2], 2), _mm_set1_ps(tmin)));
-  __m128 t1 = _mm_min_ps(_mm_min_ps(PLANE(t->far[0], 0), PLANE(t->far[1], 1)),
-                         _mm_min_ps(PLANE(t->far[2], 2), _mm_set1_ps(tmax)));
+    __m128 t0 = _mm_max_ps(_mm_max_ps(PLANE(t->near[0], 0), PLANE(t->near[1], 1)),
+                           _mm_max_ps(PLANE(t->near[2], 2), _mm_set1_ps(tmin)));
+    __m128 t1 = _mm_min_ps(_mm_min_ps(PLANE(t->far[0], 0), PLANE(t->far[1], 1)),
+                           _mm_min_ps(PLANE(t->far[2], 2), _mm_set1_ps(tmax)));
 #undef PLANE
-  t1 = _mm_mul_ps(t1, _mm_set1_ps(ROBUST_FAR));
-  _mm_storeu_ps(tnear, t0);
-  return _mm_movemask_ps(_mm_cmple_ps(t0, t1));
+    t1 = _mm_mul_ps(t1, _mm_set1_ps(ROBUST_FAR));
+    _mm_storeu_ps(tnear + h, t0);
+    mask |= _mm_movemask_ps(_mm_cmple_ps(t0, t1)) << h;
+  }
+  return mask;
 #else
   const pn_bvh_ray *r = t->r;
   int mask = 0;
-  for (int k = 0; k < 4; k++) {
+  for (int k = 0; k < PN_BVH_WIDTH; k++) {
     float t0 = tmin, t1 = tmax;
     for (int a = 0; a < 3; a++) {
       t0 = fmaxf(t0, (n->b[r->near[a]][k] - r->org[a]) * r->inv[a]);
@@ -469,6 +485,28 @@ static inline int node_test(const pn_bvh_node *n, const tray *t, float tmin, flo
   return mask;
 #endif
 }
+
+#if PN_HAVE_AVX2
+/* The same test, all eight boxes in one AVX2 pass (the same operations lane by lane, so the
+ * same answers: traversal order and results do not depend on which one runs). */
+static __attribute__((target("avx2"))) ALWAYS_INLINE int
+node_test_avx2(const pn_bvh_node *n, const tray *t, float tmin, float tmax,
+               float tnear[PN_BVH_WIDTH]) {
+  const char *b = (const char *)n->b;
+  const pn_bvh_ray *r = t->r;
+#define PLANE(off, a) _mm256_mul_ps(_mm256_sub_ps(_mm256_load_ps((const float *)(b + (off))), \
+                                                  _mm256_set1_ps(r->org[a])), \
+                                    _mm256_set1_ps(r->inv[a]))
+  __m256 t0 = _mm256_max_ps(_mm256_max_ps(PLANE(t->near[0], 0), PLANE(t->near[1], 1)),
+                            _mm256_max_ps(PLANE(t->near[2], 2), _mm256_set1_ps(tmin)));
+  __m256 t1 = _mm256_min_ps(_mm256_min_ps(PLANE(t->far[0], 0), PLANE(t->far[1], 1)),
+                            _mm256_min_ps(PLANE(t->far[2], 2), _mm256_set1_ps(tmax)));
+#undef PLANE
+  t1 = _mm256_mul_ps(t1, _mm256_set1_ps(ROBUST_FAR));
+  _mm256_storeu_ps(tnear, t0);
+  return _mm256_movemask_ps(_mm256_cmp_ps(t0, t1, _CMP_LE_OQ));
+}
+#endif
 
 /* float bounds of a double interval, conservative */
 static inline float f_down(double x) {
@@ -487,15 +525,15 @@ typedef struct stack_entry {
 
 typedef bool (*leaf_fn)(void *, uint32_t, uint32_t, const pn_bvh_ray *, double, double *);
 
-#define ALWAYS_INLINE inline __attribute__((always_inline))
-
 /* Descend from node `code`, near child first: the farther hit children are pushed, the
  * nearest returned (PN_BVH_EMPTY when the node's boxes are all missed). */
+typedef int (*node_test_fn)(const pn_bvh_node *, const tray *, float, float, float *);
+
 static ALWAYS_INLINE uint32_t visit(const pn_bvh_node *nodes, const pn_bvh_tri *tris,
                                     uint32_t code, const tray *r, float ftmin, float ftmax,
-                                    stack_entry *stack, int *sp) {
-  float tn[4];
-  int mask = node_test(&nodes[code], r, ftmin, ftmax, tn);
+                                    stack_entry *stack, int *sp, node_test_fn test) {
+  float tn[PN_BVH_WIDTH];
+  int mask = test(&nodes[code], r, ftmin, ftmax, tn);
   const uint32_t *ch = nodes[code].child;
   if (mask == 0) return PN_BVH_EMPTY;
 #if defined(__SSE2__)
@@ -523,8 +561,8 @@ static ALWAYS_INLINE uint32_t visit(const pn_bvh_node *nodes, const pn_bvh_tri *
     stack[(*sp)++] = (stack_entry){ch[k1], tn[k1]};
     return ch[k0];
   }
-  /* three or four: insertion sort by entry distance */
-  stack_entry hit[4] = {{ch[k0], tn[k0]}, {ch[k1], tn[k1]}};
+  /* three or more: insertion sort by entry distance */
+  stack_entry hit[PN_BVH_WIDTH] = {{ch[k0], tn[k0]}, {ch[k1], tn[k1]}};
   if (hit[1].tnear < hit[0].tnear) { stack_entry t = hit[0]; hit[0] = hit[1]; hit[1] = t; }
   int nh = 2;
   while (mask) {
@@ -543,7 +581,7 @@ static ALWAYS_INLINE uint32_t visit(const pn_bvh_node *nodes, const pn_bvh_tri *
 static ALWAYS_INLINE bool traverse_nearest(const pn_bvh_node *nodes, const pn_bvh_tri *tris,
                                            uint32_t root,
                                            const pn_bvh_ray *r, double tmin, double *tmax,
-                                           leaf_fn leaf, void *ctx) {
+                                           leaf_fn leaf, void *ctx, node_test_fn test) {
   stack_entry stack[STACK_SIZE];
   int sp = 0;
   tray tr;
@@ -552,7 +590,8 @@ static ALWAYS_INLINE bool traverse_nearest(const pn_bvh_node *nodes, const pn_bv
   float ftmin = f_down(tmin), ftmax = f_up(*tmax);
   uint32_t code = root;
   for (;;) {
-    while (!(code & PN_BVH_LEAF)) code = visit(nodes, tris, code, &tr, ftmin, ftmax, stack, &sp);
+    while (!(code & PN_BVH_LEAF))
+      code = visit(nodes, tris, code, &tr, ftmin, ftmax, stack, &sp, test);
     if (code != PN_BVH_EMPTY) {
       uint32_t first = (code & ~PN_BVH_LEAF) >> 3, count = (code & 7) + 1;
       if (leaf(ctx, first, count, r, tmin, tmax)) {
@@ -573,7 +612,7 @@ static ALWAYS_INLINE bool traverse_nearest(const pn_bvh_node *nodes, const pn_bv
 static ALWAYS_INLINE bool traverse_any(const pn_bvh_node *nodes, const pn_bvh_tri *tris,
                                        uint32_t root,
                                        const pn_bvh_ray *r, double tmin, double tmax,
-                                       leaf_fn leaf, void *ctx) {
+                                       leaf_fn leaf, void *ctx, node_test_fn test) {
   stack_entry stack[STACK_SIZE];
   int sp = 0;
   tray tr;
@@ -581,7 +620,8 @@ static ALWAYS_INLINE bool traverse_any(const pn_bvh_node *nodes, const pn_bvh_tr
   float ftmin = f_down(tmin), ftmax = f_up(tmax);
   uint32_t code = root;
   for (;;) {
-    while (!(code & PN_BVH_LEAF)) code = visit(nodes, tris, code, &tr, ftmin, ftmax, stack, &sp);
+    while (!(code & PN_BVH_LEAF))
+      code = visit(nodes, tris, code, &tr, ftmin, ftmax, stack, &sp, test);
     if (code != PN_BVH_EMPTY) {
       uint32_t first = (code & ~PN_BVH_LEAF) >> 3, count = (code & 7) + 1;
       double tm = tmax;
@@ -591,6 +631,60 @@ static ALWAYS_INLINE bool traverse_any(const pn_bvh_node *nodes, const pn_bvh_tr
     code = stack[--sp].code;
   }
 }
+
+/* Whether the AVX2 node test may run (asked once; the answer never changes). */
+static bool use_avx2(void) {
+#if PN_HAVE_AVX2
+  static int have = -1;   /* a benign race: every thread stores the same value */
+  if (have < 0) have = __builtin_cpu_supports("avx2") ? 1 : 0;
+  return have == 1;
+#else
+  return false;
+#endif
+}
+
+/* Four entry points per leaf kind: nearest / any, SSE / AVX2 node tests. */
+#if PN_HAVE_AVX2
+#define DEFINE_TRAVERSALS(name, leaf)                                                 \
+  static bool name##_nearest_sse(const pn_bvh *b, const pn_bvh_tri *tr, const pn_bvh_ray *r,  \
+                                 double tmin, double *tmax, void *ctx) {                      \
+    return traverse_nearest(b->nodes, tr, b->root, r, tmin, tmax, leaf, ctx, node_test);      \
+  }                                                                                           \
+  static bool name##_any_sse(const pn_bvh *b, const pn_bvh_tri *tr, const pn_bvh_ray *r,      \
+                             double tmin, double tmax, void *ctx) {                           \
+    return traverse_any(b->nodes, tr, b->root, r, tmin, tmax, leaf, ctx, node_test);          \
+  }                                                                                           \
+  static __attribute__((target("avx2"))) bool name##_nearest_avx2(                            \
+      const pn_bvh *b, const pn_bvh_tri *tr, const pn_bvh_ray *r, double tmin, double *tmax,  \
+      void *ctx) {                                                                            \
+    return traverse_nearest(b->nodes, tr, b->root, r, tmin, tmax, leaf, ctx, node_test_avx2); \
+  }                                                                                           \
+  static __attribute__((target("avx2"))) bool name##_any_avx2(                                \
+      const pn_bvh *b, const pn_bvh_tri *tr, const pn_bvh_ray *r, double tmin, double tmax,   \
+      void *ctx) {                                                                            \
+    return traverse_any(b->nodes, tr, b->root, r, tmin, tmax, leaf, ctx, node_test_avx2);     \
+  }                                                                                           \
+  static bool name##_nearest(const pn_bvh *b, const pn_bvh_tri *tr, const pn_bvh_ray *r,      \
+                             double tmin, double *tmax, void *ctx) {                          \
+    return use_avx2() ? name##_nearest_avx2(b, tr, r, tmin, tmax, ctx)                        \
+                      : name##_nearest_sse(b, tr, r, tmin, tmax, ctx);                        \
+  }                                                                                           \
+  static bool name##_any(const pn_bvh *b, const pn_bvh_tri *tr, const pn_bvh_ray *r,          \
+                         double tmin, double tmax, void *ctx) {                               \
+    return use_avx2() ? name##_any_avx2(b, tr, r, tmin, tmax, ctx)                            \
+                      : name##_any_sse(b, tr, r, tmin, tmax, ctx);                            \
+  }
+#else
+#define DEFINE_TRAVERSALS(name, leaf)                                                 \
+  static bool name##_nearest(const pn_bvh *b, const pn_bvh_tri *tr, const pn_bvh_ray *r,      \
+                             double tmin, double *tmax, void *ctx) {                          \
+    return traverse_nearest(b->nodes, tr, b->root, r, tmin, tmax, leaf, ctx, node_test);      \
+  }                                                                                           \
+  static bool name##_any(const pn_bvh *b, const pn_bvh_tri *tr, const pn_bvh_ray *r,          \
+                         double tmin, double tmax, void *ctx) {                               \
+    return traverse_any(b->nodes, tr, b->root, r, tmin, tmax, leaf, ctx, node_test);          \
+  }
+#endif
 
 /* The generic leaf: each primitive through the user's callback. */
 typedef struct generic_ctx {
@@ -613,18 +707,20 @@ static bool generic_leaf(void *c, uint32_t first, uint32_t count, const pn_bvh_r
   return found;
 }
 
+DEFINE_TRAVERSALS(generic, generic_leaf)
+
 bool pn_bvh_nearest(const pn_bvh *bvh, const pn_bvh_ray *r, double tmin, double *tmax,
                     pn_bvh_leaf_fn leaf, void *ctx) {
   if (bvh->root == PN_BVH_EMPTY) return false;
   generic_ctx g = {bvh, leaf, ctx, false};
-  return traverse_nearest(bvh->nodes, NULL, bvh->root, r, tmin, tmax, generic_leaf, &g);
+  return generic_nearest(bvh, NULL, r, tmin, tmax, &g);
 }
 
 bool pn_bvh_any(const pn_bvh *bvh, const pn_bvh_ray *r, double tmin, double tmax,
                 pn_bvh_leaf_fn leaf, void *ctx) {
   if (bvh->root == PN_BVH_EMPTY) return false;
   generic_ctx g = {bvh, leaf, ctx, true};
-  return traverse_any(bvh->nodes, NULL, bvh->root, r, tmin, tmax, generic_leaf, &g);
+  return generic_any(bvh, NULL, r, tmin, tmax, &g);
 }
 
 /* ---- triangle meshes */
@@ -661,8 +757,10 @@ int pn_bvh_mesh_build(pn_bvh_mesh *m, const pn_vec3 *vert, const int *idx, size_
   m->tris = alloc64((n ? n : 1) * sizeof *m->tris);
   if (!m->tris) return -1;
   if (n == 0) return 0;
-  /* leaves of up to four, one SIMD test: a range of four or fewer is always a leaf */
-  builder bd = {alloc64(n * sizeof(rec)), NULL, 0, 4, 4.0f, SIZE_MAX};
+  /* leaves of up to eight (two SIMD passes; SAH decides above four): a range of four or fewer
+   * is always a leaf, one SIMD test. Widest-axis binning only: all three axes halve the build
+   * speed for no measurable gain in traversal on large meshes */
+  builder bd = {alloc64(n * sizeof(rec)), NULL, 0, 8, 4.0f, SIZE_MAX};
   if (!bd.r) { free(m->tris); m->tris = NULL; return -1; }
   mesh_recs(bd.r, &m->bvh, vert, idx, n);
   if (build_tree(&m->bvh, &bd, n) != 0) { free(m->tris); m->tris = NULL; return -1; }
@@ -800,7 +898,9 @@ typedef struct mesh_ctx {
 static ALWAYS_INLINE bool mesh_leaf(void *c, uint32_t first, uint32_t count, const pn_bvh_ray *r, double tmin,
                       double *tmax) {
   mesh_ctx *mc = c;
-  int mask = tri_filter(mc->m->tris, first, count, r, f_down(tmin), f_up(*tmax));
+  int mask = tri_filter(mc->m->tris, first, count < 4 ? count : 4, r, f_down(tmin), f_up(*tmax));
+  if (count > 4)   /* leaves of five to eight: a second pass */
+    mask |= tri_filter(mc->m->tris, first + 4, count - 4, r, f_down(tmin), f_up(*tmax)) << 4;
   bool found = false;
   while (mask) {
     uint32_t i = first + (uint32_t)__builtin_ctz((unsigned)mask);
@@ -820,15 +920,17 @@ static ALWAYS_INLINE bool mesh_leaf(void *c, uint32_t first, uint32_t count, con
   return found;
 }
 
+DEFINE_TRAVERSALS(mesh, mesh_leaf)
+
 bool pn_bvh_mesh_nearest(const pn_bvh_mesh *m, const pn_bvh_ray *r, double tmin, double tmax,
                          pn_bvh_tri_hit *hit) {
   if (m->bvh.root == PN_BVH_EMPTY) return false;
   mesh_ctx c = {m, hit};
-  return traverse_nearest(m->bvh.nodes, m->tris, m->bvh.root, r, tmin, &tmax, mesh_leaf, &c);
+  return mesh_nearest(&m->bvh, m->tris, r, tmin, &tmax, &c);
 }
 
 bool pn_bvh_mesh_any(const pn_bvh_mesh *m, const pn_bvh_ray *r, double tmin, double tmax) {
   if (m->bvh.root == PN_BVH_EMPTY) return false;
   mesh_ctx c = {m, NULL};
-  return traverse_any(m->bvh.nodes, m->tris, m->bvh.root, r, tmin, tmax, mesh_leaf, &c);
+  return mesh_any(&m->bvh, m->tris, r, tmin, tmax, &c);
 }

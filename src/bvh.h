@@ -1,10 +1,12 @@
-/* bvh.h — a 4-wide bounding volume hierarchy built by binned SAH, with ordered nearest-hit and
+/* bvh.h — an 8-wide bounding volume hierarchy built by binned SAH, with ordered nearest-hit and
  * any-hit traversal; used twice: over the scene's objects (top level) and over each shared
  * mesh's triangles (bottom level, object space; instances share it).
  *
- * Boxes are floats rounded outwards and padded, so that the float slab test (SSE, four children
- * at a time) never culls a box that a double-precision ray meets. Building is single-threaded
- * and deterministic; traversal allocates nothing.
+ * Boxes are floats rounded outwards and padded, so that the float slab test (AVX2, eight
+ * children at a time, where the CPU has it, else SSE, four) never culls a box that a
+ * double-precision ray meets. Both tests do the same operations, so traversal order and answers
+ * do not depend on the CPU. Building is single-threaded and deterministic; traversal allocates
+ * nothing.
  */
 #ifndef PN_BVH_H
 #define PN_BVH_H
@@ -18,12 +20,15 @@
 #define PN_BVH_EMPTY 0xffffffffu   /* child code: no child (its box is empty) */
 #define PN_BVH_MAX_LEAF 8          /* most primitives a leaf holds */
 
-/* One node: the boxes of its four children, structure of arrays. 128 bytes, aligned to 64, so
- * that a node is exactly two cache lines (the pair the adjacent-line prefetcher fetches). */
+#define PN_BVH_WIDTH 8             /* children per node */
+
+/* One node: the boxes of its eight children, structure of arrays (one AVX2 slab test, or two
+ * SSE ones). 256 bytes, aligned to 64: exactly four cache lines. */
 typedef struct pn_bvh_node {
-  _Alignas(64) float b[6][4];  /* rows: lo x, lo y, lo z, hi x, hi y, hi z; columns: children */
-  uint32_t child[4];     /* inner child index, PN_BVH_LEAF code, or PN_BVH_EMPTY */
-  uint32_t spare[4];     /* padding to 128 bytes */
+  _Alignas(64) float b[6][PN_BVH_WIDTH];  /* rows: lo x, lo y, lo z, hi x, hi y, hi z;
+                                             columns: children */
+  uint32_t child[PN_BVH_WIDTH];  /* inner child index, PN_BVH_LEAF code, or PN_BVH_EMPTY */
+  uint32_t spare[PN_BVH_WIDTH];  /* padding to 256 bytes */
 } pn_bvh_node;
 
 typedef struct pn_bvh {
