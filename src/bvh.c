@@ -1,8 +1,9 @@
 /* bvh.c — building (binned SAH into a binary tree, the sides' bounds taken from the bins and
  * records partitioned in place, then collapsed to eight children per node) and traversing
  * (slab tests of eight boxes, AVX2 chosen at run time else SSE, children visited near to far,
- * every hit child prefetched, a separate any-hit path) the 8-wide BVH; plus its triangle-mesh specialisation (leaves of up to four triangles tested together by
- * a conservative float SIMD filter, the survivors in double). */
+ * every hit child prefetched, a separate any-hit path) the 8-wide BVH; plus its triangle-mesh
+ * specialisation (leaves of up to eight triangles tested four at a time by a conservative float
+ * SIMD filter, the survivors in double). */
 #define _DEFAULT_SOURCE 1   /* madvise's MADV_HUGEPAGE */
 #include <float.h>
 #include <math.h>
