@@ -75,7 +75,7 @@ CORE_TESTS = tests/unit/test_math
 GEOM_TESTS = tests/unit/test_render tests/unit/test_shapes tests/unit/test_bvh \
 	tests/unit/test_motion_trace
 SHADING_TESTS = tests/unit/test_shading tests/unit/test_patterns
-SAMPLING_TESTS = tests/unit/test_sampler
+SAMPLING_TESTS = tests/unit/test_sampler tests/unit/test_drt
 IMAGE_TESTS = tests/unit/test_image
 check_PROGRAMS = $(FRONT_TESTS) $(CORE_TESTS) $(GEOM_TESTS) $(SHADING_TESTS) \
 	$(SAMPLING_TESTS) $(IMAGE_TESTS)
@@ -83,6 +83,7 @@ tests_unit_test_math_SOURCES = tests/unit/test_math.c tests/unit/check.h
 tests_unit_test_image_SOURCES = tests/unit/test_image.c tests/unit/check.h
 tests_unit_test_options_SOURCES = tests/unit/test_options.c tests/unit/check.h
 tests_unit_test_sampler_SOURCES = tests/unit/test_sampler.c tests/unit/check.h
+tests_unit_test_drt_SOURCES = tests/unit/test_drt.c tests/unit/check.h
 tests_unit_test_render_SOURCES = tests/unit/test_render.c tests/unit/check.h
 tests_unit_test_shapes_SOURCES = tests/unit/test_shapes.c tests/unit/check.h
 tests_unit_test_bvh_SOURCES = tests/unit/test_bvh.c tests/unit/check.h
@@ -91,7 +92,7 @@ tests_unit_test_shading_SOURCES = tests/unit/test_shading.c tests/unit/check.h
 tests_unit_test_patterns_SOURCES = tests/unit/test_patterns.c tests/unit/check.h
 
 SCRIPT_TESTS = tests/cli.sh tests/parse.sh tests/includes.sh tests/render.sh tests/output.sh \
-	tests/geometry.sh tests/crosscheck.sh tests/samples.sh
+	tests/geometry.sh tests/crosscheck.sh tests/samples.sh tests/drt.sh
 TESTS = $(check_PROGRAMS) $(SCRIPT_TESTS)
 TEST_EXTENSIONS = .sh
 SH_LOG_COMPILER = $(SHELL)
