@@ -84,8 +84,8 @@ typedef struct query {
   pn_hit *hit;         /* nearest hit so far (nearest queries) */
 } query;
 
-/* The ray as a moving object sees it: carried back by W(time)⁻¹ into where the object stands
- * at the shutter's opening (into *buf); static objects see the ray itself. */
+/* The ray as a moving object sees it: carried back by W(time)⁻¹ into the space where the
+ * object stands under its own xform alone (into *buf); static objects see the ray itself. */
 static inline const pn_ray *object_ray(const pn_render_object *ro, const pn_ray *ray,
                                        pn_ray *buf) {
   if (!ro->motion) return ray;

@@ -5,10 +5,11 @@
  * shared by all threads; queries allocate nothing.
  *
  * Motion blur: an object with a motion { } block (pn_object.motion, see scene.h and motion.h)
- * is where W(s) ∘ xform puts it at s = ray->time (W(s) = pn_motion_world). Its BVH box is a
- * conservative bound of the whole sweep over the shutter (pn_motion_bounds), computed once when
- * the scene is prepared; each ray meeting it is carried back by W(s)⁻¹ (t unchanged, since
- * the direction is not renormalised) and tested against the object as it stands at s = 0.
+ * is where W(s) ∘ xform puts it at s = ray->time (W(s) = after ∘ M(s), pn_motion_world). Its
+ * BVH box is a conservative bound of the whole sweep over the shutter (pn_motion_bounds),
+ * computed once when the scene is prepared; each ray meeting it is carried back by W(s)⁻¹ (t
+ * unchanged, since the direction is not renormalised) and tested against the object under its
+ * own xform alone.
  */
 #ifndef PN_TRACE_H
 #define PN_TRACE_H

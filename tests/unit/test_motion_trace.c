@@ -115,6 +115,30 @@ static void test_rotate_scale(void) {
   pn_scene_free(&s);
 }
 
+/* Transformations written after the block (motion.after) apply at every time, after the
+ * motion: a sphere at (1, 0, 0), translate <4, 0, 0> in the block, rotate 90 about z after it,
+ * goes from (0, 1, 0) at s = 0 to (0, 5, 0) at s = 1. */
+static void test_after(void) {
+  pn_object o;
+  pn_motion m;
+  pn_motion_op op = {PN_MOTION_TRANSLATE, pn_v3(4, 0, 0), {0}};
+  moving_sphere(&o, &m, &op, pn_v3(1, 0, 0), 0.5);
+  pn_xform_rotate(&m.after, pn_v3(0, 0, 90));
+  pn_scene s;
+  pn_scene_init(&s);
+  pn_scene_add_object(&s, &o);
+  pn_render_scene rs;
+  CHECK(pn_render_scene_init(&rs, &s) == 0);
+  CHECK(rs.objects[0].motion == &m);
+  CHECK_NEAR(hit_t(&rs, 0, 1, 0), 9.5, 1e-9);
+  CHECK_NEAR(hit_t(&rs, 0, 5, 1), 9.5, 1e-9);
+  CHECK_NEAR(hit_t(&rs, 0, 3, 0.5), 9.5, 1e-9);
+  CHECK(hit_t(&rs, 1, 0, 0) < 0);
+  CHECK(rs.objects[0].lo.y <= 0.5 && rs.objects[0].hi.y >= 5.5);
+  pn_render_scene_free(&rs);
+  pn_scene_free(&s);
+}
+
 static uint64_t rng = 0x2545f4914f6cdd1dull;
 static double rnd(void) {
   rng ^= rng << 13;
@@ -177,6 +201,7 @@ static void test_brute_force(void) {
 int main(void) {
   test_translate();
   test_rotate_scale();
+  test_after();
   test_brute_force();
   return check_summary("test_motion_trace");
 }
