@@ -896,8 +896,8 @@ typedef struct mesh_ctx {
   pn_bvh_tri_hit *hit;
 } mesh_ctx;
 
-static ALWAYS_INLINE bool mesh_leaf(void *c, uint32_t first, uint32_t count, const pn_bvh_ray *r, double tmin,
-                      double *tmax) {
+static ALWAYS_INLINE bool mesh_leaf(void *c, uint32_t first, uint32_t count,
+                                    const pn_bvh_ray *r, double tmin, double *tmax) {
   mesh_ctx *mc = c;
   int mask = tri_filter(mc->m->tris, first, count < 4 ? count : 4, r, f_down(tmin), f_up(*tmax));
   if (count > 4)   /* leaves of five to eight: a second pass */

@@ -157,9 +157,12 @@ static void test_brute_force(void) {
   pn_scene_init(&s);
   for (int i = 0; i < N; i++) {
     pn_vec3 c = pn_v3(20 * rnd() - 10, 20 * rnd() - 10, 20 * rnd() - 10);
-    if (i % 3 == 0) ops[i] = (pn_motion_op){PN_MOTION_TRANSLATE, pn_v3(3 * rnd(), 3 * rnd(), 0), {0}};
-    else if (i % 3 == 1) ops[i] = (pn_motion_op){PN_MOTION_ROTATE, pn_v3(0, 120 * rnd(), 40 * rnd()), {0}};
-    else ops[i] = (pn_motion_op){PN_MOTION_SCALE, pn_v3(1 + rnd(), 1 + rnd(), 1), {0}};
+    pn_motion_kind kind = i % 3 == 0 ? PN_MOTION_TRANSLATE
+                          : i % 3 == 1 ? PN_MOTION_ROTATE : PN_MOTION_SCALE;
+    pn_vec3 v = kind == PN_MOTION_TRANSLATE ? pn_v3(3 * rnd(), 3 * rnd(), 0)
+                : kind == PN_MOTION_ROTATE  ? pn_v3(0, 120 * rnd(), 40 * rnd())
+                                            : pn_v3(1 + rnd(), 1 + rnd(), 1);
+    ops[i] = (pn_motion_op){kind, v, {0}};
     moving_sphere(&objs[i], &mot[i], &ops[i], c, 0.2 + 0.5 * rnd());
     if (i % 5 == 0) objs[i].motion = NULL;
     pn_scene_add_object(&s, &objs[i]);
