@@ -6,16 +6,23 @@
  * moving sphere), the motion evaluation, the filters and the film's determinism. */
 #include <math.h>
 #include <stdint.h>
+#include <stdio.h>
+#include <unistd.h>
 #include <stdlib.h>
 #include <string.h>
+#include "arena.h"
+#include "ast.h"
 #include "camera.h"
 #include "check.h"
+#include "eval.h"
 #include "film.h"
 #include "filter.h"
 #include "gloss.h"
 #include "light_sample.h"
 #include "motion.h"
+#include "render.h"
 #include "sampler.h"
+#include "source.h"
 
 #define N 200000
 
@@ -333,6 +340,70 @@ static void test_filters_film(void) {
   pn_film_free(&b);
 }
 
+/* A scene with every effect, rendered through the film (Mitchell filter, adaptive sampling):
+ * the same bytes for any thread count and tile size. */
+static const char *all_scene =
+  "#version 3.7;\n"
+  "global_settings { samples 4, 24 pixel_filter mitchell }\n"
+  "camera { location <0,2,-6> look_at <0,0.7,0> aperture 0.5 focal_point <0,1,0>\n"
+  "  shutter { open 0 close 1 triangle } }\n"
+  "light_source { <3,6,-4> rgb 1 area_light <1,0,0>, <0,0,1>, 3, 3 jitter orient circular }\n"
+  "light_source { <-3,6,-4> rgb 0.3 motion { translate x } }\n"
+  "plane { y, 0 pigment { checker rgb 0.9, rgb 0.3 } finish { reflection 0.2 blur_reflect 0.3 } }\n"
+  "sphere { <0,0.8,0>, 0.8 pigment { rgbf <1,1,1,0.9> } finish { blur_refract 0.2 }\n"
+  "  interior { ior 1.5 } motion { translate <0.5,0,0> } }\n";
+
+static pn_image *render_all(const pn_scene *sc, int threads, int tile) {
+  pn_image *im = pn_image_new(37, 29);
+  pn_render_opts o;
+  pn_render_opts_init(&o);
+  o.threads = threads;
+  o.tile_size = tile;
+  o.quiet = true;
+  pn_render_stats st;
+  CHECK(pn_render(sc, &o, im, &st) == PN_RENDER_OK);
+  CHECK(st.min_spp == 4 && st.spp == 24 && st.samples >= 4 * 37 * 29);
+  return im;
+}
+
+static void test_determinism(void) {
+  char dir[] = "/tmp/pn_drt_XXXXXX", path[64];
+  if (!mkdtemp(dir)) {
+    CHECK(!"mkdtemp");
+    return;
+  }
+  snprintf(path, sizeof path, "%s/all.pov", dir);
+  FILE *f = fopen(path, "w");
+  CHECK(f != NULL);
+  if (!f) return;
+  fputs(all_scene, f);
+  fclose(f);
+  pn_scene sc;
+  pn_scene_init(&sc);
+  pn_eval_opts eo;
+  memset(&eo, 0, sizeof eo);
+  eo.image_width = 37;
+  eo.image_height = 29;
+  int rc = pn_eval_scene(path, &eo, &sc);
+  CHECK(rc == 0);
+  if (rc == 0) {
+    pn_image *ref = render_all(&sc, 1, 32);
+    int threads[3] = {2, 3, 5}, tiles[3] = {7, 1, 64};
+    for (int i = 0; i < 3; i++) {
+      pn_image *im = render_all(&sc, threads[i], tiles[i]);
+      CHECK(memcmp(ref->rgba, im->rgba, (size_t)37 * 29 * 4 * sizeof(float)) == 0);
+      pn_image_free(im);
+    }
+    pn_image_free(ref);
+  }
+  remove(path);
+  rmdir(dir);
+  pn_scene_free(&sc);
+  pn_ast_free_all();
+  pn_arena_free_all();
+  pn_source_free_all();
+}
+
 int main(void) {
   test_disc();
   test_light();
@@ -343,5 +414,6 @@ int main(void) {
   test_blur_circle();
   test_motion();
   test_filters_film();
+  test_determinism();
   return check_summary("test_drt");
 }

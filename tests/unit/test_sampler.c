@@ -26,6 +26,22 @@ static void test_construct(void) {
   CHECK(r && r->spp == 64 && strcmp(r->ops->name, "random") == 0);
   pn_sampler_free(r);
   pn_sampler_free(NULL);
+  /* the DRT samplers: by name, values in [0, 1), pure functions of their arguments */
+  const char *names[2] = {"stratified", "sobol"};
+  for (int k = 0; k < 2; k++) {
+    pn_sampler *a = pn_sampler_new(names[k], 16, 9), *b = pn_sampler_new(names[k], 16, 9);
+    CHECK(a && b && strcmp(a->ops->name, names[k]) == 0 && a->spp == 16);
+    if (!a || !b) continue;
+    int bad = 0;
+    for (uint32_t i = 0; i < 2000; i++) {
+      double v = pn_sampler_get(a, i % 7, i % 5, i % 40, i % 13);
+      bad += !(v >= 0.0 && v < 1.0) || v != pn_sampler_get(b, i % 7, i % 5, i % 40, i % 13);
+    }
+    CHECK(bad == 0);
+    CHECK(pn_sampler_get(a, 1, 2, 3, 4) != pn_sampler_get(a, 2, 1, 3, 4));
+    pn_sampler_free(a);
+    pn_sampler_free(b);
+  }
 }
 
 /* Same arguments, same value, from any instance; different arguments, different values. */
