@@ -82,8 +82,12 @@ static uint32_t scene_effects(const pn_scene *sc, uint32_t *min_blur) {
   if (cam->aperture > 0.0) {
     uint32_t k = cam->blur_samples_max > 0 ? (uint32_t)cam->blur_samples_max : EFFECT_SAMPLES;
     if (k > need) need = k;
+    /* POV-Ray's focal blur is adaptive (confidence, variance) between MIN and MAX; without a
+     * MIN penumbra starts the test after MAX/8 samples (at least 4) */
     if (cam->blur_samples_min > 0 && cam->blur_samples_min < cam->blur_samples_max)
       *min_blur = (uint32_t)cam->blur_samples_min;
+    else if (cam->blur_samples_max >= 8)
+      *min_blur = k / 8 > 4 ? k / 8 : 4;
   }
   if (!pn_motion_is_static(cam->motion) && need < EFFECT_SAMPLES) need = EFFECT_SAMPLES;
   for (size_t i = 0; i < sc->n_lights; i++) {
