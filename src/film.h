@@ -15,8 +15,8 @@
 #include "image.h"
 
 typedef struct pn_film {
-  int width, height;
-  pn_filter filter;
+  int width, height;     /* image size in pixels */
+  pn_filter filter;      /* the reconstruction filter */
   atomic_llong *acc;     /* 4 per pixel: Σ w·r, Σ w·g, Σ w·b, Σ w, fixed point */
 } pn_film;
 
