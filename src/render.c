@@ -73,8 +73,9 @@ static uint32_t object_effects(pn_object *const *objs, size_t n, int depth) {
   return need;
 }
 
-/* Samples the scene's effects need (0: no distributed effect), and the camera's adaptive
- * focal blur settings. */
+/* Samples the scene's effects need (0: no distributed effect), and in *min_blur the minimum
+ * of adaptive sampling when the camera's focal blur or an `adaptive` area light asks for it
+ * (then the camera's confidence and variance are the test; 0: a fixed count). */
 static uint32_t scene_effects(const pn_scene *sc, uint32_t *min_blur) {
   uint32_t need = object_effects(sc->objects, sc->n_objects, 0);
   const pn_camera *cam = &sc->camera;
@@ -97,6 +98,10 @@ static uint32_t scene_effects(const pn_scene *sc, uint32_t *min_blur) {
     uint32_t k = (uint32_t)(L->size1 > 0 ? L->size1 : 1) * (uint32_t)(L->size2 > 0 ? L->size2 : 1);
     if (k < 4 && L->jitter) k = EFFECT_SAMPLES;
     if (k > need) need = k;
+    if (L->adaptive >= 0 && k >= 8) {   /* area_light … adaptive N: the pixel adapts too */
+      uint32_t m = k / 8 > 4 ? k / 8 : 4;
+      if (*min_blur == 0 || m < *min_blur) *min_blur = m;
+    }
   }
   return need;
 }
