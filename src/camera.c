@@ -1,5 +1,5 @@
-/* camera.c — primary ray generation for the perspective camera: pinhole, thin lens, shutter
- * and camera motion. */
+/* camera.c — primary ray generation: the perspective camera (pinhole, thin lens), the
+ * orthographic camera, the shutter and camera motion. */
 #include <math.h>
 #include "camera.h"
 #include "motion.h"
@@ -18,6 +18,7 @@ void pn_camera_setup(pn_camera_rig *rig, const pn_camera *cam, int width, int he
   double fd = pn_v3_dot(pn_v3_sub(cam->focal_point, cam->location), rig->axis);
   rig->focal_dist = fd > 0.0 ? fd : pn_v3_len(cam->direction);
   rig->motion = pn_motion_is_static(cam->motion) ? NULL : cam->motion;
+  rig->orthographic = cam->kind == PN_CAMERA_ORTHOGRAPHIC;
 }
 
 /* Move a ray with the camera to time s. */
@@ -37,6 +38,11 @@ static pn_vec3 pinhole_dir(const pn_camera_rig *rig, double sx, double sy) {
 }
 
 pn_ray pn_camera_ray(const pn_camera_rig *rig, double sx, double sy, double time) {
+  if (rig->orthographic) {   /* POV-Ray: the image is right × up around location */
+    double u = sx * rig->inv_width - 0.5, v = 0.5 - sy * rig->inv_height;
+    pn_ray ray = {pn_v3_madd(pn_v3_madd(rig->location, rig->right, u), rig->up, v), rig->axis, time};
+    return moved(rig, ray);
+  }
   pn_ray ray = {rig->location, pn_v3_norm(pinhole_dir(rig, sx, sy)), time};
   return moved(rig, ray);
 }
@@ -61,7 +67,7 @@ void pn_camera_disc(double u, double v, double *x, double *y) {
 
 pn_ray pn_camera_ray_lens(const pn_camera_rig *rig, double sx, double sy, double lu, double lv,
                           double time) {
-  if (!(rig->lens_radius > 0.0)) return pn_camera_ray(rig, sx, sy, time);
+  if (!(rig->lens_radius > 0.0) || rig->orthographic) return pn_camera_ray(rig, sx, sy, time);
   pn_vec3 d = pn_v3_norm(pinhole_dir(rig, sx, sy));
   double along = pn_v3_dot(d, rig->axis);
   pn_vec3 focus = pn_v3_madd(rig->location, d, rig->focal_dist / along);

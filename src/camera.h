@@ -23,6 +23,7 @@ typedef struct pn_camera_rig {
   pn_vec3 lens_u, lens_v;  /* unit right and up: the lens plane's axes */
   pn_vec3 axis;        /* unit direction */
   const pn_motion *motion;  /* NULL or static: the camera does not move */
+  int orthographic;    /* parallel rays: origins spread over right × up, along direction */
 } pn_camera_rig;
 
 void pn_camera_setup(pn_camera_rig *rig, const pn_camera *cam, int width, int height);
