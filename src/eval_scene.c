@@ -387,6 +387,9 @@ static pn_light *eval_light(pn_eval *ev, const pn_ast *block) {
   if (uses.spot.src && l->kind == PN_LIGHT_POINT && !l->parallel)
     pn_diag_warning(uses.spot, "'%s' has no effect on a point light (only with spotlight, cylinder "
                     "or parallel)", pn_keyword_name(uses.spot_kw));
+  if (l->size1 && (l->kind == PN_LIGHT_CYLINDER || l->parallel))
+    pn_diag_warning(l->loc, "penumbra renders an area_light on a %s light as a single point",
+                    l->parallel ? "parallel" : "cylinder");
   if (uses.area.src && l->size1 == 0)
     pn_diag_warning(uses.area, "'%s' has no effect without area_light", pn_keyword_name(uses.area_kw));
   return l;
