@@ -190,18 +190,22 @@ double pn_shade_fog_factor(const pn_fog *fog, pn_vec3 org, pn_vec3 dir, double d
   return exp(-depth / fog->distance);
 }
 
+/* POV-Ray 3.7's fog blend (measured: fog_f, fog_ft, shade_fog): with k the fog's
+ * transmittance along the ray, raised to the fog colour's transmit (the least translucency),
+ *   seen = k * col * ((1 - filter) + filter * fog) + (1 - k) * fog
+ * so a filtering fog tints what lies behind it and still adds its colour. */
 static pn_rgb apply_fogs(const pn_scene *s, pn_rgb col, const pn_ray *ray, double dist) {
   pn_vec3 d = pn_v3_norm(ray->dir);
   for (int i = 0; i < s->n_fogs; i++) {
     const pn_fog *fog = s->fogs[i];
     double k = pn_shade_fog_factor(fog, ray->org, d, isinf(dist) && fog->type != 2 ? FOG_FAR : dist);
-    if (k >= 1.0) continue;
     const double *fc = fog->color.c;
+    if (k < fc[4]) k = fc[4];
+    if (k >= 1.0) continue;
     pn_rgb frgb = pn_rgb_make(fc[0], fc[1], fc[2]);
-    double ft = fc[3], tt = fc[4], opaque = fmax(0.0, 1.0 - ft - tt);
-    pn_rgb seen = pn_rgb_add(pn_rgb_scale(frgb, opaque),
-                             pn_rgb_mul(col, pn_rgb_add(pn_rgb_scale(frgb, ft), rgb1(tt))));
-    col = pn_rgb_add(pn_rgb_scale(col, k), pn_rgb_scale(seen, 1.0 - k));
+    double ft = fc[3];
+    pn_rgb through = pn_rgb_add(rgb1(1.0 - ft), pn_rgb_scale(frgb, ft));
+    col = pn_rgb_add(pn_rgb_scale(pn_rgb_mul(col, through), k), pn_rgb_scale(frgb, 1.0 - k));
   }
   return col;
 }
