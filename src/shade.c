@@ -190,12 +190,14 @@ double pn_shade_fog_factor(const pn_fog *fog, pn_vec3 org, pn_vec3 dir, double d
   return exp(-depth / fog->distance);
 }
 
-/* POV-Ray 3.7's fog blend (measured: fog_f, fog_ft, shade_fog): with k the fog's
+/* POV-Ray 3.7's fog blend (measured: fog_f, fog_ft, foglyr2, shade_fog): with k the fog's
  * transmittance along the ray, raised to the fog colour's transmit (the least translucency),
  *   seen = k * col * ((1 - filter) + filter * fog) + (1 - k) * fog
- * so a filtering fog tints what lies behind it and still adds its colour. */
+ * so a filtering fog tints what lies behind it and still adds its colour. Several fogs are
+ * not layered one over the other: their transmittances multiply and their colours add. */
 static pn_rgb apply_fogs(const pn_scene *s, pn_rgb col, const pn_ray *ray, double dist) {
   pn_vec3 d = pn_v3_norm(ray->dir);
+  pn_rgb pass = rgb1(1.0), add = rgb1(0.0);
   for (int i = 0; i < s->n_fogs; i++) {
     const pn_fog *fog = s->fogs[i];
     double k = pn_shade_fog_factor(fog, ray->org, d, isinf(dist) && fog->type != 2 ? FOG_FAR : dist);
@@ -205,9 +207,10 @@ static pn_rgb apply_fogs(const pn_scene *s, pn_rgb col, const pn_ray *ray, doubl
     pn_rgb frgb = pn_rgb_make(fc[0], fc[1], fc[2]);
     double ft = fc[3];
     pn_rgb through = pn_rgb_add(rgb1(1.0 - ft), pn_rgb_scale(frgb, ft));
-    col = pn_rgb_add(pn_rgb_scale(pn_rgb_mul(col, through), k), pn_rgb_scale(frgb, 1.0 - k));
+    pass = pn_rgb_mul(pass, pn_rgb_scale(through, k));
+    add = pn_rgb_add(add, pn_rgb_scale(frgb, 1.0 - k));
   }
-  return col;
+  return pn_rgb_add(pn_rgb_mul(col, pass), add);
 }
 
 /* ---- what a ray that hits nothing sees */
