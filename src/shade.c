@@ -160,12 +160,13 @@ double pn_shade_light_factor(const pn_light *L, pn_vec3 p, pn_vec3 *l, double *d
 
 /* ---- fog */
 
-/* The integral of ground fog density from height 0 to h (density 1 up to off, then
- * 1/(1+(h-off)/alt)^2). */
+/* The integral of ground fog density from height 0 to h. POV-Ray 3.7's density (measured
+ * with horizontal rays; its documentation's 1/(1+(h-off)/alt)^2 is not what it renders) is 1
+ * up to off and 1/(1+((h-off)/alt)^2) above, whose integral is alt * atan((h-off)/alt). */
 static double fog_column(double h, double off, double alt) {
   if (h <= off) return h;
-  if (isinf(h)) return off + alt;
-  return off + alt - alt / (1.0 + (h - off) / alt);
+  if (isinf(h)) return off + alt * (M_PI / 2.0);
+  return off + alt * atan((h - off) / alt);
 }
 
 double pn_shade_fog_factor(const pn_fog *fog, pn_vec3 org, pn_vec3 dir, double dist) {
@@ -177,7 +178,7 @@ double pn_shade_fog_factor(const pn_fog *fog, pn_vec3 org, pn_vec3 dir, double d
   double h0 = pn_v3_dot(org, up), dh = pn_v3_dot(dir, up);
   double depth;
   if (fabs(dh) < 1e-12) {
-    double dens = h0 <= fog->offset ? 1.0 : 1.0 / pow(1.0 + (h0 - fog->offset) / alt, 2.0);
+    double u = (h0 - fog->offset) / alt, dens = h0 <= fog->offset ? 1.0 : 1.0 / (1.0 + u * u);
     depth = dist * dens;
   } else if (isinf(dist)) {
     if (dh < 0.0) return 0.0;

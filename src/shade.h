@@ -74,7 +74,7 @@ pn_rgb pn_shade_reflectivity(const pn_finish *f, double cos_i, double ior);
 double pn_shade_light_factor(const pn_light *light, pn_vec3 p, pn_vec3 *l, double *dist);
 
 /* The fog transmittance along a ray segment of length dist from org along unit dir (1 = no
- * fog): constant fog exp(-dist/distance); ground fog with POV-Ray's density, 1 at and below
- * offset and 1/(1 + (h - offset)/alt)^2 above. */
+ * fog): constant fog exp(-dist/distance); ground fog with the density POV-Ray 3.7 renders, 1 at
+ * and below offset and 1/(1 + ((h - offset)/alt)^2) above. */
 double pn_shade_fog_factor(const pn_fog *fog, pn_vec3 org, pn_vec3 dir, double dist);
 #endif

@@ -142,11 +142,13 @@ static void test_fog(void) {
   fog.up = pn_v3(0, 1, 0);
   /* horizontal below the offset: like constant fog */
   CHECK_NEAR(pn_shade_fog_factor(&fog, pn_v3(0, 0.5, 0), pn_v3(0, 0, 1), 10), exp(-1), TOL);
-  /* horizontal at height 3: density 1/(1+1)^2 */
-  CHECK_NEAR(pn_shade_fog_factor(&fog, pn_v3(0, 3, 0), pn_v3(0, 0, 1), 10), exp(-0.25), TOL);
-  /* straight up from 0 to 3: 1 (to the offset) + 2 - 2/2 = 2 */
-  CHECK_NEAR(pn_shade_fog_factor(&fog, pn_v3(0, 0, 0), pn_v3(0, 1, 0), 3), exp(-0.2), 1e-12);
-  CHECK_NEAR(pn_shade_fog_factor(&fog, pn_v3(0, 0, 0), pn_v3(0, 1, 0), INFINITY), exp(-0.3), 1e-12);
+  /* horizontal at height 3: density 1/(1+1^2) (as POV-Ray 3.7 renders it) */
+  CHECK_NEAR(pn_shade_fog_factor(&fog, pn_v3(0, 3, 0), pn_v3(0, 0, 1), 10), exp(-0.5), TOL);
+  /* straight up from 0 to 3: 1 (to the offset) + 2 atan(1) */
+  CHECK_NEAR(pn_shade_fog_factor(&fog, pn_v3(0, 0, 0), pn_v3(0, 1, 0), 3),
+             exp(-(1 + M_PI / 2) / 10), 1e-12);
+  CHECK_NEAR(pn_shade_fog_factor(&fog, pn_v3(0, 0, 0), pn_v3(0, 1, 0), INFINITY),
+             exp(-(1 + M_PI) / 10), 1e-12);
 }
 
 /* ---- whole rays through hand-built scenes */
