@@ -28,6 +28,7 @@ typedef struct ray_state {
   pn_rgb weight;               /* its share of the pixel, for adc_bailout */
   const pn_interior *inside;   /* the interior it travels through (NULL: none) */
   bool reflected;              /* a reflection ray: no_reflection objects are not seen */
+  bool in_solid;               /* inside a non-hollow object: fog does not reach it */
 } ray_state;
 
 static double point_scale(pn_vec3 p) {
@@ -373,9 +374,11 @@ static pn_rgb transmit_ray(const pn_render_scene *rs, const surface *s, pn_vec3 
   const pn_interior *in = s->obj->interior;
   double n1 = s->entering ? 1.0 : ior_of(in), n2 = s->entering ? ior_of(in) : 1.0;
   r.inside = s->entering ? in : NULL;
+  r.in_solid = s->entering && !(s->obj->flags & PN_OBJ_HOLLOW);
   pn_vec3 dir = s->d;
   if (n1 != n2 && !pn_shade_refract(s->d, n, n1 / n2, &dir)) {
     r.inside = st.inside;   /* total internal reflection: the ray stays where it was */
+    r.in_solid = st.in_solid;
     ctx->stats.reflected_rays++;
     pn_vec3 rd = pn_v3_norm(pn_v3_reflect(s->d, n));
     return pn_rgb_mul(trans, spawn(rs, s, s->n, rd, r, ctx));
@@ -506,16 +509,36 @@ static pn_rgb trace(const pn_render_scene *rs, const pn_ray *ray, ray_state st,
   double len = pn_v3_len(ray->dir);
   if (!found) {
     pn_rgb c = sky(rs, ray->dir);
-    return st.inside ? c : apply_fogs(rs->scene, c, ray, INFINITY);
+    return st.in_solid ? c : apply_fogs(rs->scene, c, ray, INFINITY);
   }
   pn_rgb c = shade_hit(rs, ray, &hit, st, ctx);
-  if (st.inside) return fade(st.inside, c, hit.t * len);
-  return apply_fogs(rs->scene, c, ray, hit.t * len);
+  if (st.inside) c = fade(st.inside, c, hit.t * len);
+  return st.in_solid ? c : apply_fogs(rs->scene, c, ray, hit.t * len);
+}
+
+/* Scenes with more objects than this do not test whether the eye is inside a bounded one. */
+#define MAX_EYE_TESTS 4096
+
+/* Whether a camera ray starts inside a non-hollow object (POV-Ray 3.7 computes no fog inside
+ * those: the eye inside a plane's half-space sees no fog unless the plane is hollow). Only
+ * for scenes with fog; moving objects are not tested. */
+static bool eye_in_solid(const pn_render_scene *rs, pn_vec3 p) {
+  if (rs->scene->n_fogs <= 0) return false;
+  bool all = rs->n_objects <= MAX_EYE_TESTS;
+  for (size_t i = 0; i < rs->n_objects; i++) {
+    const pn_render_object *o = &rs->objects[i];
+    if (o->motion || (o->obj->flags & PN_OBJ_HOLLOW)) continue;
+    if (o->bounded && (!all || p.x < o->lo.x || p.y < o->lo.y || p.z < o->lo.z ||
+                       p.x > o->hi.x || p.y > o->hi.y || p.z > o->hi.z))
+      continue;
+    if (pn_csg_inside(&o->node, p)) return true;
+  }
+  return false;
 }
 
 pn_rgb pn_shade_ray(const pn_render_scene *rs, const pn_ray *ray, pn_shade_ctx *ctx) {
   ctx->stats.camera_rays++;
-  ray_state st = {1, rgb1(1.0), NULL, false};
+  ray_state st = {1, rgb1(1.0), NULL, false, eye_in_solid(rs, ray->org)};
   return trace(rs, ray, st, ctx);
 }
 
