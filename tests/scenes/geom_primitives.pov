@@ -1,4 +1,9 @@
 // geom_primitives.pov — every primitive penumbra's geometry issue covers, side by side.
+// Against POV-Ray 3.7 (320x240): 39.8 dB, all of it on the smooth_triangle and all from the
+// second light, which is behind the triangle's plane but in front of its interpolated normals:
+// POV-Ray lights that part, penumbra's shadow ray (offset along the interpolated normal, to the
+// camera's side of the plane) meets its own triangle. With that light moved in front of the
+// plane (<6, 6, -8>) the two agree to 97 dB; every other primitive agrees exactly.
 #version 3.7;
 global_settings { assumed_gamma 1.0 }
 camera { location <0, 4, -9> look_at <0, 0.6, 0> angle 50 }
