@@ -22,6 +22,15 @@ static void *buf_push(buf *b) {
   return (char *)b->data + b->size * b->n++;
 }
 
+/* inside_vector V, in mesh and mesh2 alike. */
+static bool inside_vector(pn_cursor *c, const pn_item *it, pn_mesh *m) {
+  if (it->kind != PN_ITEM_WORD || it->kw != PN_KW_INSIDE_VECTOR) return false;
+  pn_cursor_next(c);
+  m->inside_vector = pn_cursor_vector(c, "the inside vector");
+  m->has_inside_vector = true;
+  return true;
+}
+
 /* mesh { triangle { a, b, c [texture] } smooth_triangle { … } … } */
 static void mesh1(pn_eval *ev, pn_cursor *c, pn_object *o, pn_mesh *m) {
   buf verts = {0, 0, 0, sizeof(pn_vec3)}, norms = {0, 0, 0, sizeof(pn_vec3)};
@@ -30,12 +39,7 @@ static void mesh1(pn_eval *ev, pn_cursor *c, pn_object *o, pn_mesh *m) {
   bool any_smooth = false, any_tex = false;
   for (pn_item it = pn_cursor_peek(c); it.kind == PN_ITEM_BLOCK || it.kind == PN_ITEM_WORD;
        it = pn_cursor_peek(c)) {
-    if (it.kind == PN_ITEM_WORD && it.kw == PN_KW_INSIDE_VECTOR) {
-      pn_cursor_next(c);
-      m->inside_vector = pn_cursor_vector(c, "the inside vector");
-      m->has_inside_vector = true;
-      continue;
-    }
+    if (inside_vector(c, &it, m)) continue;
     if (it.kind != PN_ITEM_BLOCK || (it.kw != PN_KW_TRIANGLE && it.kw != PN_KW_SMOOTH_TRIANGLE)) break;
     pn_cursor_next(c);
     bool smooth = it.kw == PN_KW_SMOOTH_TRIANGLE;
@@ -169,12 +173,7 @@ static void mesh2(pn_eval *ev, pn_cursor *c, pn_mesh *m) {
   size_t nn = 0, nu = 0;
   for (pn_item it = pn_cursor_peek(c); it.kind == PN_ITEM_BLOCK || it.kind == PN_ITEM_WORD;
        it = pn_cursor_peek(c)) {
-    if (it.kind == PN_ITEM_WORD && it.kw == PN_KW_INSIDE_VECTOR) {
-      pn_cursor_next(c);
-      m->inside_vector = pn_cursor_vector(c, "the inside vector");
-      m->has_inside_vector = true;
-      continue;
-    }
+    if (inside_vector(c, &it, m)) continue;
     if (it.kind != PN_ITEM_BLOCK) break;
     switch (it.kw) {
     case PN_KW_VERTEX_VECTORS: vector_list(ev, it.node, &m->vertices, &m->n_vertices, 3); break;

@@ -8,16 +8,14 @@
 #include "eval.h"
 #include "image.h"
 #include "include.h"
+#include "pattern.h"
 
 /* ---- copies and transformations */
 
+/* The modifiers' defaults (octaves 6, omega 0.5, lambda 2, frequency 1): pattern.c's. The
+ * pattern's own arguments are set by pattern_args when its keyword is read. */
 static void mods_default(pn_pattern_mods *m) {
-  memset(m, 0, sizeof *m);
-  m->octaves = 6;
-  m->omega = 0.5;
-  m->lambda = 2.0;
-  m->frequency = 1.0;
-  m->wave_exponent = 1.0;
+  pn_pattern_mods_default(PN_PATTERN_SOLID, m);
 }
 
 static pn_pigment *solid(const double c[5], pn_loc loc) {
