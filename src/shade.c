@@ -119,14 +119,13 @@ static double smooth(double lo, double hi, double x) {
 static double cone_factor(const pn_light *L, pn_vec3 p) {
   pn_vec3 axis = pn_v3_norm(pn_v3_sub(L->point_at, L->pos));
   pn_vec3 v = pn_v3_sub(p, L->pos);
-  if (L->kind == PN_LIGHT_CYLINDER) {
+  if (L->kind == PN_LIGHT_CYLINDER) {   /* (1 - r/falloff)^tightness, smoothed past radius */
     double along = pn_v3_dot(v, axis);
     if (along < 0.0) return 0.0;
     double perp = pn_v3_len(pn_v3_madd(v, axis, -along));
-    if (perp > L->falloff && perp > L->radius) return 0.0;
-    double k = perp <= L->radius ? 1.0 : 1.0 - smooth(L->radius, L->falloff, perp);
-    if (L->tightness > 0.0 && L->falloff > 0.0)
-      k *= pow(fmax(0.0, 1.0 - perp / fmax(L->falloff, L->radius)), L->tightness / 10.0);
+    if (!(perp < L->falloff)) return 0.0;
+    double k = pow(1.0 - perp / L->falloff, L->tightness);
+    if (L->radius > 0.0 && perp > L->radius) k *= 1.0 - smooth(L->radius, L->falloff, perp);
     return k;
   }
   double len = pn_v3_len(v);
