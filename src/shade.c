@@ -256,6 +256,8 @@ static double drt_get(const pn_shade_ctx *ctx, uint32_t dim) {
   return pn_sampler_get_or_mid(ctx->sampler, ctx->px, ctx->py, ctx->sample, dim);
 }
 
+static pn_rgb fade(const pn_interior *in, pn_rgb col, double dist);
+
 /* What reaches p from a light dist away along unit l: 1 when nothing is in the way, the
  * product of the filter colours of transparent surfaces crossed, 0 when blocked. */
 static pn_rgb light_through(const pn_render_scene *rs, pn_vec3 p, double off, pn_vec3 side,
@@ -266,7 +268,8 @@ static pn_rgb light_through(const pn_render_scene *rs, pn_vec3 p, double off, pn
   ctx->stats.shadow_rays++;
   if (!(tmax > 0.0) || !pn_trace_occluded(rs, &ray, 0.0, tmax)) return rgb1(1.0);
   pn_rgb f = rgb1(1.0);
-  double tmin = 0.0;
+  double tmin = 0.0, t_in = 0.0;
+  const pn_object *fading = NULL;   /* the fading object the ray is in, entered at t_in */
   pn_hit hit;
   for (int i = 0; i < MAX_SHADOW_HITS; i++) {
     if (!pn_trace_nearest(rs, &ray, tmin, tmax, &hit)) return f;
@@ -276,6 +279,17 @@ static pn_rgb light_through(const pn_render_scene *rs, pn_vec3 p, double off, pn
     pn_vec3 wp = pn_ray_at(&ray, hit.t);
     f = pn_rgb_mul(f, pn_texture_shadow_filter(hit_texture(&hit), wp));
     if (max3(f) <= 0.0) return pn_rgb_make(0, 0, 0);
+    /* the light fades through interiors as a ray seen through them does (POV-Ray 3.7) */
+    const pn_interior *in = o->interior;
+    if (!in || !(in->fade_distance > 0.0) || !(in->fade_power > 0.0)) continue;
+    pn_vec3 n = o->has_xform ? pn_xform_normal(&o->xform, hit.normal) : hit.normal;
+    if (pn_v3_dot(n, l) < 0.0) {
+      fading = o;
+      t_in = hit.t;
+    } else {
+      f = fade(in, f, hit.t - (fading == o ? t_in : 0.0));
+      fading = NULL;
+    }
   }
   return pn_rgb_make(0, 0, 0);
 }
