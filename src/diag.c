@@ -6,7 +6,6 @@
 static int n_errors, n_warnings, quiet_warnings;
 static char *capture;           /* pn_diag_capture: the first error goes here, nothing printed */
 static size_t capture_len;
-static int captured;
 
 static void print_chain(const pn_source *src) {
   if (!src || !src->parent) return;
@@ -47,7 +46,7 @@ void pn_diag_error(pn_loc loc, const char *fmt, ...) {
   va_list ap;
   va_start(ap, fmt);
   if (capture) {
-    if (captured++ == 0) {
+    if (capture[0] == '\0') {   /* the first error only */
       int line = 0, col = 0, k = 0;
       if (loc.src) {
         pn_source_linecol(loc.src, loc.begin, &line, &col);
@@ -93,6 +92,5 @@ char *pn_diag_capture(char *buf, size_t len) {
   char *old = capture;
   capture = buf;
   capture_len = len;
-  if (buf) { buf[0] = '\0'; captured = 0; }
   return old;
 }

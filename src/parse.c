@@ -100,7 +100,7 @@ static pn_ast *parse_macro(pn_lexctx *ctx, yyscan_t scanner, qtok *first) {
   pn_lexctx *root_ctx = pn_yyget_extra(scanner);
   pn_lexctx *outer = root_ctx->active;
   root_ctx->active = &sub;
-  char msg[512];
+  char msg[512] = "";
   char *prev = pn_diag_capture(msg, sizeof msg);
   int rc = pn_yyparse(scanner, &sub);
   pn_diag_capture(prev, prev ? sizeof msg : 0);
