@@ -75,7 +75,7 @@ CORE_TESTS = tests/unit/test_math
 GEOM_TESTS = tests/unit/test_render tests/unit/test_shapes tests/unit/test_bvh \
 	tests/unit/test_motion_trace
 SHADING_TESTS = tests/unit/test_shading tests/unit/test_patterns
-SAMPLING_TESTS = tests/unit/test_sampler tests/unit/test_drt
+SAMPLING_TESTS = tests/unit/test_sampler tests/unit/test_drt tests/unit/test_stats
 IMAGE_TESTS = tests/unit/test_image
 check_PROGRAMS = $(FRONT_TESTS) $(CORE_TESTS) $(GEOM_TESTS) $(SHADING_TESTS) \
 	$(SAMPLING_TESTS) $(IMAGE_TESTS)
@@ -84,6 +84,7 @@ tests_unit_test_image_SOURCES = tests/unit/test_image.c tests/unit/check.h
 tests_unit_test_options_SOURCES = tests/unit/test_options.c tests/unit/check.h
 tests_unit_test_sampler_SOURCES = tests/unit/test_sampler.c tests/unit/check.h
 tests_unit_test_drt_SOURCES = tests/unit/test_drt.c tests/unit/check.h
+tests_unit_test_stats_SOURCES = tests/unit/test_stats.c tests/unit/check.h
 tests_unit_test_render_SOURCES = tests/unit/test_render.c tests/unit/check.h
 tests_unit_test_shapes_SOURCES = tests/unit/test_shapes.c tests/unit/check.h
 tests_unit_test_bvh_SOURCES = tests/unit/test_bvh.c tests/unit/check.h
@@ -92,7 +93,7 @@ tests_unit_test_shading_SOURCES = tests/unit/test_shading.c tests/unit/check.h
 tests_unit_test_patterns_SOURCES = tests/unit/test_patterns.c tests/unit/check.h
 
 SCRIPT_TESTS = tests/cli.sh tests/parse.sh tests/includes.sh tests/render.sh tests/output.sh \
-	tests/geometry.sh tests/crosscheck.sh tests/samples.sh tests/drt.sh
+	tests/geometry.sh tests/crosscheck.sh tests/samples.sh tests/drt.sh tests/stability.sh
 TESTS = $(check_PROGRAMS) $(SCRIPT_TESTS)
 TEST_EXTENSIONS = .sh
 SH_LOG_COMPILER = $(SHELL)
@@ -138,3 +139,16 @@ CLEANFILES += bench/penumbra-bench
 bench: bench/penumbra-bench
 	bench/penumbra-bench
 .PHONY: bench
+
+# --- speed against accuracy (issue 7): error logs, statistics layers, `make bench-drt`
+libpenumbra_a_SOURCES += src/errorlog.c src/errorlog.h
+EXTRA_PROGRAMS += bench/drt-tool
+bench_drt_tool_SOURCES = bench/drt-tool.c
+CLEANFILES += bench/drt-tool
+# error-vs-time curves of penumbra's samplers and POV-Ray 3.7 on scenes/bench/, stability
+# sweeps; CSV, gnuplot charts and bench-drt/index.html. BENCH_DRT_FLAGS=--quick: smaller.
+bench-drt: src/penumbra src/penumbra-compare bench/drt-tool
+	PENUMBRA=$(abs_builddir)/src/penumbra PENUMBRA_COMPARE=$(abs_builddir)/src/penumbra-compare \
+	  DRT_TOOL=$(abs_builddir)/bench/drt-tool \
+	  $(SHELL) $(srcdir)/scripts/bench-drt -o bench-drt $(BENCH_DRT_FLAGS) $(srcdir)
+.PHONY: bench-drt

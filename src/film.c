@@ -21,6 +21,11 @@ void pn_film_free(pn_film *film) {
   film->acc = NULL;
 }
 
+void pn_film_clear(pn_film *film) {
+  for (size_t i = 0; i < (size_t)film->width * (size_t)film->height * 4; i++)
+    atomic_store_explicit(&film->acc[i], 0, memory_order_relaxed);
+}
+
 static long long fix(double v) {
   double q = v * FIX_ONE;
   if (!(q == q)) return 0;   /* NaN */

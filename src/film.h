@@ -27,6 +27,9 @@ void pn_film_free(pn_film *film);
 /* A sample of colour c at film position (sx, sy) in pixels (+y down). Allocation-free. */
 void pn_film_splat(pn_film *film, double sx, double sy, pn_rgb c);
 
+/* Forget every sample (all sums back to 0). */
+void pn_film_clear(pn_film *film);
+
 /* The filtered image into out (same size): RGB, A = 1. Pixels no sample reached are black. */
 void pn_film_resolve(const pn_film *film, pn_image *out);
 #endif

@@ -22,6 +22,12 @@ typedef enum pn_format {
   PN_FORMAT_PPM
 } pn_format;
 
+/* An extra single-channel layer written beside R, G, B, A (EXR only). */
+typedef struct pn_image_layer {
+  const char *name;    /* channel name; lower case, so it sorts after A, B, G, R */
+  const float *data;   /* width·height floats, row-major from the top row */
+} pn_image_layer;
+
 typedef struct pn_write_opts {
   pn_format format;  /* which writer */
   int bit_depth;     /* PNG/PPM: 8 or 16 */
@@ -54,6 +60,12 @@ pn_format pn_image_format_from_path(const char *path);   /* by suffix, else NONE
  * never leaves a partial file and never clobbers an existing one. 0 or -1 with err set. */
 int pn_image_write(const pn_image *img, const char *path, const pn_write_opts *opts,
                    char *err, size_t errlen);
+
+/* An OpenEXR file with n extra FLOAT layers beside R, G, B, A (write_exr.c), written through
+ * a temporary file in the target folder renamed into place, as pn_image_write does.
+ * 0 or -1 with err set. */
+int pn_image_write_exr_layers(const pn_image *img, const char *path, const pn_write_opts *opts,
+                              const pn_image_layer *layers, int n, char *err, size_t errlen);
 
 /* Read PNG, EXR or PPM (by content). PNG/PPM values are decoded to linear with the given
  * transfer (gamma as in pn_write_opts; <0 = leave the stored values as they are, scaled to 0..1);

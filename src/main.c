@@ -1,4 +1,6 @@
-/* main.c — the penumbra program: options → scene → render → image file. */
+/* main.c — the penumbra program: options → scene → render → image file, with the error log
+ * against a reference after each progressive pass and the EXR statistics layers. */
+#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -8,6 +10,7 @@
 #include "config.h"
 #include "crosscheck.h"
 #include "diag.h"
+#include "errorlog.h"
 #include "eval.h"
 #include "image.h"
 #include "options.h"
@@ -20,15 +23,19 @@ enum { EXIT_USAGE = 1, EXIT_SCENE = 2, EXIT_IO = 3 };
 
 /* POV-Ray 3.7's output transfer: with assumed_gamma G the working values are taken as encoded
  * with gamma G, so linear light is v^G; PNG/PPM get the sRGB curve, EXR linear light. Scenes
- * older than #version 3.7 without assumed_gamma get no gamma handling, as in POV-Ray 3.6. */
-static void output_transfer(const pn_scene *scene, pn_image *img, pn_write_opts *w) {
+ * older than #version 3.7 without assumed_gamma get no gamma handling, as in POV-Ray 3.6.
+ * Sets w's gamma and returns the exponent for apply_transfer (1: none). */
+static double transfer_exponent(const pn_scene *scene, pn_write_opts *w) {
   double g = scene->globals.assumed_gamma;
   if (g == 0.0 && scene->version < 3.7) {
     w->gamma = 1.0;
-    return;
+    return 1.0;
   }
-  if (g == 0.0) g = 1.0;
   w->gamma = 0.0;
+  return g == 0.0 ? 1.0 : g;
+}
+
+static void apply_transfer(pn_image *img, double g) {
   if (g == 1.0) return;
   size_t n = (size_t)img->width * (size_t)img->height;
   for (size_t i = 0; i < n; i++)
@@ -36,6 +43,75 @@ static void output_transfer(const pn_scene *scene, pn_image *img, pn_write_opts 
       float *v = &img->rgba[i * 4 + (size_t)k];
       *v = *v > 0 ? (float)pow(*v, g) : 0.0f;
     }
+}
+
+/* The error log: after each pass, the image as it would be written against the reference. */
+typedef struct pass_log {
+  FILE *f;             /* the CSV */
+  pn_image *ref;       /* NULL: no reference (health columns only) */
+  pn_image *tmp;       /* the pass's image, transferred */
+  double g;            /* transfer exponent */
+} pass_log;
+
+static int on_pass(void *user, const pn_render_pass *p) {
+  pass_log *l = user;
+  size_t n = (size_t)p->image->width * (size_t)p->image->height * 4;
+  memcpy(l->tmp->rgba, p->image->rgba, n * sizeof *l->tmp->rgba);
+  apply_transfer(l->tmp, l->g);
+  pn_error_figures e;
+  pn_errorlog_measure(l->tmp, l->ref, &e);
+  pn_errorlog_row(l->f, p->index, p->seconds, p->spp, p->mean_spp, &e);
+  return 0;
+}
+
+/* Open the reference and the CSV when asked (--reference, --error-log, --progressive). */
+static int pass_log_open(pass_log *l, const pn_options *opt, const pn_scene *scene) {
+  memset(l, 0, sizeof *l);
+  if (!opt->reference && !opt->error_log) return 0;
+  char err[1024];
+  pn_write_opts w = opt->write;
+  l->g = transfer_exponent(scene, &w);
+  if (opt->reference) {
+    l->ref = pn_image_read(opt->reference, 0.0, err, sizeof err);
+    if (!l->ref) {
+      fprintf(stderr, "penumbra: reference: %s\n", err);
+      return -1;
+    }
+    if (l->ref->width != opt->width || l->ref->height != opt->height) {
+      fprintf(stderr, "penumbra: reference '%s' is %dx%d, the render %dx%d\n", opt->reference,
+              l->ref->width, l->ref->height, opt->width, opt->height);
+      return -1;
+    }
+  }
+  l->f = stdout;
+  if (opt->error_log && strcmp(opt->error_log, "-") != 0 && !(l->f = fopen(opt->error_log, "w"))) {
+    fprintf(stderr, "penumbra: cannot write '%s': %s\n", opt->error_log, strerror(errno));
+    return -1;
+  }
+  if (!(l->tmp = pn_image_new(opt->width, opt->height))) return -1;
+  pn_errorlog_header(l->f);
+  return 0;
+}
+
+static void pass_log_close(pass_log *l) {
+  if (l->f && l->f != stdout) fclose(l->f);
+  if (l->ref) pn_image_free(l->ref);
+  if (l->tmp) pn_image_free(l->tmp);
+}
+
+/* Write the image, with the spp and variance layers when asked. */
+static int write_output(const pn_options *opt, const pn_image *img, const pn_write_opts *w,
+                        const float *spp, const float *var) {
+  char err[1024];
+  int rc;
+  if (spp && var) {
+    pn_image_layer lay[2] = {{"spp", spp}, {"variance", var}};
+    rc = pn_image_write_exr_layers(img, opt->output, w, lay, 2, err, sizeof err);
+  } else {
+    rc = pn_image_write(img, opt->output, w, err, sizeof err);
+  }
+  if (rc != 0) fprintf(stderr, "penumbra: %s\n", err);
+  return rc;
 }
 
 static void cleanup(pn_options *opt, pn_scene *scene) {
@@ -118,25 +194,50 @@ int main(int argc, char **argv) {
   ro.aa_confidence = opt.aa_confidence;
   ro.aa_depth = opt.aa_depth;
   ro.filter = opt.filter;
+  ro.progressive = opt.progressive;
   pn_render_stats stats;
   int rc = 0;
+  pass_log plog;
+  memset(&plog, 0, sizeof plog);
+  size_t npix = (size_t)opt.width * (size_t)opt.height;
+  float *layers = NULL;
+  if (opt.stats_layers && opt.write.format != PN_FORMAT_EXR) {
+    fprintf(stderr, "penumbra: --stats-layers needs OpenEXR output (+FE or a .exr name)\n");
+    rc = EXIT_USAGE;
+  } else if (opt.stats_layers && !(layers = calloc(npix * 2, sizeof *layers))) {
+    rc = EXIT_IO;
+  }
+  if (rc == 0 && pass_log_open(&plog, &opt, &scene) != 0) rc = EXIT_IO;
+  if (rc == 0 && plog.f) {
+    ro.on_pass = on_pass;
+    ro.on_pass_user = &plog;
+  }
+  if (layers) {
+    ro.spp_layer = layers;
+    ro.var_layer = layers + npix;
+  }
   pn_shade_warn_unrendered(&scene);
-  int rerr = pn_render(&scene, &ro, img, &stats);
+  int rerr = rc == 0 ? pn_render(&scene, &ro, img, &stats) : 0;
   if (rerr != 0) {
     fprintf(stderr, "penumbra: rendering '%s' failed: %s\n", opt.input, pn_render_strerror(rerr));
     rc = EXIT_IO;
   }
+  if (rc == 0 && stats.nonfinite > 0)
+    fprintf(stderr, "penumbra: warning: %llu NaN or infinite samples dropped (the first at pixel"
+            " %d, %d, sample %u)\n", (unsigned long long)stats.nonfinite, stats.bad_x,
+            stats.bad_y, (unsigned)stats.bad_sample);
   if (rc == 0) {
     pn_write_opts w = opt.write;
-    output_transfer(&scene, img, &w);
-    if (pn_image_write(img, opt.output, &w, err, sizeof err) != 0) {
-      fprintf(stderr, "penumbra: %s\n", err);
+    apply_transfer(img, transfer_exponent(&scene, &w));
+    if (write_output(&opt, img, &w, ro.spp_layer, ro.var_layer) != 0) {
       rc = EXIT_IO;
     } else if (!opt.quiet) {
       pn_render_stats_print(&stats, stderr);
       fprintf(stderr, "penumbra: wrote %s\n", opt.output);
     }
   }
+  pass_log_close(&plog);
+  free(layers);
   pn_image_free(img);
   cleanup(&opt, &scene);
   return rc;

@@ -22,7 +22,8 @@ typedef enum pn_key {
   K_LIBPATH, K_QUIET, K_VERBOSE, K_DISPLAY, K_HELP, K_VERSION, K_PARSE_ONLY, K_DUMP_AST,
   K_DUMP_SCENE, K_MAX_LOOP, K_MAX_DEPTH, K_DEFINE, K_CROSSCHECK,
   K_SAMPLES, K_MIN_SAMPLES, K_MAX_SAMPLES, K_SAMPLER, K_FILTER, K_SEED, K_ANTIALIAS,
-  K_AA_THRESHOLD, K_AA_METHOD, K_AA_CONFIDENCE, K_AA_DEPTH, K_JITTER, K_JITTER_AMOUNT
+  K_AA_THRESHOLD, K_AA_METHOD, K_AA_CONFIDENCE, K_AA_DEPTH, K_JITTER, K_JITTER_AMOUNT,
+  K_PROGRESSIVE, K_REFERENCE, K_ERROR_LOG, K_STATS_LAYERS
 } pn_key;
 
 /* Parsing state shared by argv and the INI files it names. */
@@ -203,6 +204,10 @@ static int apply_drt(parse_ctx *c, pn_key k, const char *val, const char *where)
   case K_AA_METHOD: return set_number(c, &o->aa_method, "sampling method", 1, 3, val, where);
   case K_AA_DEPTH: return set_number(c, &o->aa_depth, "anti-aliasing depth", 1, 9, val, where);
   case K_JITTER_AMOUNT: return set_real(c, &o->jitter_amount, "jitter", 0.0, 1.0, val, where);
+  case K_PROGRESSIVE: o->progressive = true; return 0;
+  case K_STATS_LAYERS: o->stats_layers = true; return 0;
+  case K_REFERENCE: return set_string(c, &o->reference, val);
+  case K_ERROR_LOG: return set_string(c, &o->error_log, val);
   case K_ANTIALIAS:
   case K_JITTER:
     if (val && !parse_bool(val, &b)) {
@@ -283,7 +288,8 @@ static int apply(parse_ctx *c, pn_key k, const char *val, const char *where) {
   case K_CROSSCHECK: o->crosscheck = true; return 0;
   case K_SAMPLES: case K_MIN_SAMPLES: case K_MAX_SAMPLES: case K_SAMPLER: case K_FILTER:
   case K_SEED: case K_ANTIALIAS: case K_AA_THRESHOLD: case K_AA_METHOD: case K_AA_CONFIDENCE:
-  case K_AA_DEPTH: case K_JITTER: case K_JITTER_AMOUNT:
+  case K_AA_DEPTH: case K_JITTER: case K_JITTER_AMOUNT: case K_PROGRESSIVE: case K_REFERENCE:
+  case K_ERROR_LOG: case K_STATS_LAYERS:
     return apply_drt(c, k, val, where);
   case K_VERBOSE:
   case K_DISPLAY:
@@ -373,6 +379,8 @@ static const gnu_option gnu_options[] = {
   {"samples", 0, K_SAMPLES, true},       {"min-samples", 0, K_MIN_SAMPLES, true},
   {"max-samples", 0, K_MAX_SAMPLES, true}, {"sampler", 0, K_SAMPLER, true},
   {"filter", 0, K_FILTER, true},         {"seed", 0, K_SEED, true},
+  {"progressive", 0, K_PROGRESSIVE, false}, {"reference", 0, K_REFERENCE, true},
+  {"error-log", 0, K_ERROR_LOG, true},   {"stats-layers", 0, K_STATS_LAYERS, false},
   {NULL, '?', K_HELP, false},
 };
 #define N_GNU (sizeof gnu_options / sizeof gnu_options[0])
@@ -626,7 +634,9 @@ void pn_options_free(pn_options *opt) {
   free(opt->defines);
   free(opt->sampler);
   free(opt->filter);
-  opt->sampler = opt->filter = NULL;
+  free(opt->reference);
+  free(opt->error_log);
+  opt->sampler = opt->filter = opt->reference = opt->error_log = NULL;
   opt->defines = NULL;
   opt->n_defines = 0;
   opt->input = opt->output = NULL;
@@ -751,6 +761,12 @@ void pn_options_usage(FILE *out) {
     "  +ACc                       confidence of that interval (default 0.9)\n"
     "  +Rn                        at most 4^n samples per pixel (default 3: 64)\n"
     "  +J[a], -J                  accepted (samples are always jittered)\n"
+    "      --progressive          render in passes of 1, 2, 4, ... samples per pixel\n"
+    "      --reference REF        after each pass (or the render) log the time,\n"
+    "                             samples and error against REF (RMSE, relMSE, PSNR)\n"
+    "      --error-log FILE       where those rows go, as CSV (default: stdout)\n"
+    "      --stats-layers         EXR output: add the layers spp (samples per pixel)\n"
+    "                             and variance (of each pixel's mean)\n"
     "\n"
     "Messages:\n"
     "  -q, --quiet                no progress and no statistics\n"

@@ -46,6 +46,11 @@ typedef struct pn_options {
   int aa_depth;          /* +R3, Antialias_Depth=: max samples 4^depth; 0 = not given */
   bool jitter;           /* +J / -J, Jitter=: accepted (samples are always jittered) */
   double jitter_amount;  /* +J0.5, Jitter_Amount=: accepted */
+  /* speed against accuracy (issue 7) */
+  bool progressive;      /* --progressive: passes of 1, 2, 4, … samples per pixel */
+  char *reference;       /* --reference REF: log the error against this image; NULL = none */
+  char *error_log;       /* --error-log FILE: the CSV of those rows; NULL = stdout */
+  bool stats_layers;     /* --stats-layers: EXR layers spp and variance */
 } pn_options;
 
 void pn_options_init(pn_options *opt);

@@ -3,6 +3,8 @@
  * lens, time, then per bounce lights and gloss), averaged or splatted through the pixel filter
  * into the film; the main thread drives the progress display. Also the sampling plan: how
  * many samples the options and the scene's effects ask for. */
+#include <float.h>
+#include <math.h>
 #include <pthread.h>
 #include <stdatomic.h>
 #include <stdlib.h>
@@ -22,6 +24,14 @@
 #define DEFAULT_TILE 32
 #define MAX_THREADS 1024
 
+/* One pixel's accumulated samples; kept across the passes of a progressive render. */
+typedef struct pixel_acc {
+  pn_rgb sum;                      /* Σ of the finite samples (box filter) */
+  double mean[3], m2[3];           /* Welford over the finite samples, when tracked */
+  uint32_t n;                      /* samples taken (finite or not): the next sample index */
+  uint32_t kept;                   /* finite samples */
+} pixel_acc;
+
 /* What all workers share. Only the atomics and the mutex-protected counter change. */
 typedef struct job {
   const pn_render_scene *rs;
@@ -30,6 +40,10 @@ typedef struct job {
   pn_render_plan plan;             /* counts, jitter, adaptive tolerance */
   pn_film *film;                   /* NULL: the 1-pixel box, each pixel its samples' mean */
   pn_image *out;
+  pixel_acc *acc;                  /* NULL, or one per pixel (progressive, layers) */
+  uint32_t pass_end;               /* this pass brings every pixel to this many samples */
+  bool adaptive;                   /* stop a pixel when its confidence interval is small */
+  bool track;                      /* keep the Welford statistics (adaptive, variance layer) */
   int tile, tiles_x, n_tiles;
   atomic_int next_tile;            /* the queue: index of the next tile to take */
   atomic_uint_fast64_t pixels_done;
@@ -43,6 +57,10 @@ typedef struct worker {
   pthread_t thread;
   pn_shade_ctx ctx;                /* this worker's counters: touched by it alone */
   atomic_uint_fast64_t rays_seen;  /* its ray count, published once per tile for progress */
+  uint64_t nonfinite;              /* NaN or infinite samples dropped */
+  uint64_t bad_key;                /* the first of them: (pixel index << 20 | sample), or max */
+  uint32_t n_min, n_max;           /* fewest and most samples of its pixels (this pass) */
+  uint64_t n_sum;                  /* samples of its pixels (this pass) */
 } worker;
 
 /* ---- the sampling plan */
@@ -199,29 +217,22 @@ bool pn_render_plan_make(const pn_scene *sc, const pn_render_opts *o, pn_render_
   return true;
 }
 
-/* Running statistics of one pixel's samples (Welford), per channel. */
-typedef struct pixel_stats {
-  double mean[3], m2[3];
-  uint32_t n;
-} pixel_stats;
-
-static void stats_add(pixel_stats *ps, pn_rgb c) {
+static void stats_add(pixel_acc *pa, pn_rgb c) {
   double v[3] = {c.r, c.g, c.b};
-  ps->n++;
   for (int k = 0; k < 3; k++) {
-    double d = v[k] - ps->mean[k];
-    ps->mean[k] += d / ps->n;
-    ps->m2[k] += d * (v[k] - ps->mean[k]);
+    double d = v[k] - pa->mean[k];
+    pa->mean[k] += d / pa->kept;
+    pa->m2[k] += d * (v[k] - pa->mean[k]);
   }
 }
 
 /* Whether the confidence interval of the pixel's mean is within the tolerance on every
  * channel. */
-static bool stats_converged(const pixel_stats *ps, const pn_render_plan *p) {
-  if (ps->n < 2) return false;
+static bool stats_converged(const pixel_acc *pa, const pn_render_plan *p) {
+  if (pa->kept < 2) return false;
   for (int k = 0; k < 3; k++) {
-    double var = ps->m2[k] / (ps->n - 1);
-    if (p->z * sqrt(var / ps->n) > p->tolerance) return false;
+    double var = pa->m2[k] / (pa->kept - 1);
+    if (p->z * sqrt(var / pa->kept) > p->tolerance) return false;
   }
   return true;
 }
@@ -249,39 +260,58 @@ static pn_rgb camera_sample(job *jb, pn_shade_ctx *ctx, int x, int y, uint32_t s
   return pn_shade_ray(jb->rs, &ray, ctx);
 }
 
-static void render_tile(job *jb, pn_shade_ctx *ctx, int index) {
+/* A NaN or infinite sample (or one beyond what a float holds): counted, the first (in pixel order) remembered, then dropped. */
+static void note_nonfinite(worker *w, int x, int y, uint32_t s) {
+  uint64_t key = (((uint64_t)y * (uint64_t)w->job->out->width + (uint64_t)x) << 20) |
+                 (s < (1u << 20) ? s : (1u << 20) - 1);
+  w->nonfinite++;
+  if (key < w->bad_key) w->bad_key = key;
+}
+
+/* Bring pixel (x, y) to the pass's sample count (or adaptive convergence) and write it. */
+static void render_pixel(job *jb, worker *w, int x, int y) {
+  const pn_render_plan *p = &jb->plan;
+  size_t idx = (size_t)y * (size_t)jb->out->width + (size_t)x;
+  pixel_acc a;
+  if (jb->acc) a = jb->acc[idx];
+  else memset(&a, 0, sizeof a);
+  w->ctx.px = (uint32_t)x;
+  w->ctx.py = (uint32_t)y;
+  while (a.n < jb->pass_end) {
+    double sx, sy;
+    uint32_t s = a.n++;
+    pn_rgb c = camera_sample(jb, &w->ctx, x, y, s, &sx, &sy);
+    if (!(fabs(c.r) <= FLT_MAX && fabs(c.g) <= FLT_MAX && fabs(c.b) <= FLT_MAX)) {
+      note_nonfinite(w, x, y, s);
+      continue;
+    }
+    a.kept++;
+    if (jb->film) pn_film_splat(jb->film, sx, sy, c);
+    else a.sum = pn_rgb_add(a.sum, c);
+    if (jb->track) {
+      stats_add(&a, c);
+      if (jb->adaptive && a.n >= p->min_spp && stats_converged(&a, p)) break;
+    }
+  }
+  if (a.n < w->n_min) w->n_min = a.n;
+  if (a.n > w->n_max) w->n_max = a.n;
+  w->n_sum += a.n;
+  if (jb->acc) jb->acc[idx] = a;
+  if (jb->film) return;
+  double inv = a.kept ? 1.0 / a.kept : 0.0;
+  float *o = &jb->out->rgba[idx * 4];
+  o[0] = (float)(a.sum.r * inv);
+  o[1] = (float)(a.sum.g * inv);
+  o[2] = (float)(a.sum.b * inv);
+  o[3] = 1.0f;
+}
+
+static void render_tile(job *jb, worker *w, int index) {
   int x0 = (index % jb->tiles_x) * jb->tile, y0 = (index / jb->tiles_x) * jb->tile;
   int x1 = x0 + jb->tile < jb->out->width ? x0 + jb->tile : jb->out->width;
   int y1 = y0 + jb->tile < jb->out->height ? y0 + jb->tile : jb->out->height;
-  const pn_render_plan *p = &jb->plan;
-  for (int y = y0; y < y1; y++) {
-    for (int x = x0; x < x1; x++) {
-      pn_rgb sum = pn_rgb_make(0, 0, 0);
-      pixel_stats ps;
-      memset(&ps, 0, sizeof ps);
-      ctx->px = (uint32_t)x;
-      ctx->py = (uint32_t)y;
-      uint32_t n = 0;
-      while (n < p->max_spp) {
-        double sx, sy;
-        pn_rgb c = camera_sample(jb, ctx, x, y, n, &sx, &sy);
-        n++;
-        if (jb->film) pn_film_splat(jb->film, sx, sy, c);
-        else sum = pn_rgb_add(sum, c);
-        if (p->min_spp < p->max_spp) {
-          stats_add(&ps, c);
-          if (n >= p->min_spp && stats_converged(&ps, p)) break;
-        }
-      }
-      if (jb->film) continue;
-      double inv = 1.0 / n;
-      float *o = &jb->out->rgba[((size_t)y * (size_t)jb->out->width + (size_t)x) * 4];
-      o[0] = (float)(sum.r * inv);
-      o[1] = (float)(sum.g * inv);
-      o[2] = (float)(sum.b * inv);
-      o[3] = 1.0f;
-    }
-  }
+  for (int y = y0; y < y1; y++)
+    for (int x = x0; x < x1; x++) render_pixel(jb, w, x, y);
   atomic_fetch_add_explicit(&jb->pixels_done, (uint64_t)(x1 - x0) * (uint64_t)(y1 - y0),
                             memory_order_relaxed);
 }
@@ -292,8 +322,10 @@ static void *worker_main(void *arg) {
   for (;;) {
     int t = atomic_fetch_add_explicit(&jb->next_tile, 1, memory_order_relaxed);
     if (t >= jb->n_tiles) break;
-    render_tile(jb, &w->ctx, t);
-    atomic_store_explicit(&w->rays_seen, w->ctx.stats.camera_rays + w->ctx.stats.shadow_rays,
+    render_tile(jb, w, t);
+    const pn_shade_stats *rs = &w->ctx.stats;
+    atomic_store_explicit(&w->rays_seen, rs->camera_rays + rs->shadow_rays + rs->reflected_rays +
+                                             rs->refracted_rays,
                           memory_order_relaxed);
   }
   pthread_mutex_lock(&jb->mu);
@@ -366,15 +398,17 @@ static void job_destroy(job *jb) {
   pthread_mutex_destroy(&jb->mu);
 }
 
-/* Start up to n workers; returns how many started. */
+/* Start up to n workers for one pass; returns how many started. */
 static int start_workers(job *jb, worker *w, int n) {
   int started = 0;
+  atomic_init(&jb->next_tile, 0);
   pthread_mutex_lock(&jb->mu);
   for (int i = 0; i < n; i++) {
     w[i].job = jb;
-    atomic_init(&w[i].rays_seen, 0);
-    memset(&w[i].ctx, 0, sizeof w[i].ctx);
     w[i].ctx.sampler = jb->sampler;
+    w[i].n_min = UINT32_MAX;
+    w[i].n_max = 0;
+    w[i].n_sum = 0;
     if (pthread_create(&w[i].thread, NULL, worker_main, &w[i]) != 0) break;
     started++;
     jb->running++;
@@ -386,19 +420,113 @@ static int start_workers(job *jb, worker *w, int n) {
 static void fill_stats(pn_render_stats *st, const worker *w, int n, const job *jb,
                        double seconds) {
   memset(st, 0, sizeof *st);
+  uint64_t bad = UINT64_MAX, n_sum = 0;
+  st->spp_min = UINT32_MAX;
   for (int i = 0; i < n; i++) {
     st->camera_rays += w[i].ctx.stats.camera_rays;
     st->shadow_rays += w[i].ctx.stats.shadow_rays;
+    st->reflected_rays += w[i].ctx.stats.reflected_rays;
+    st->refracted_rays += w[i].ctx.stats.refracted_rays;
+    st->nonfinite += w[i].nonfinite;
+    if (w[i].bad_key < bad) bad = w[i].bad_key;
+    if (w[i].n_min < st->spp_min) st->spp_min = w[i].n_min;
+    if (w[i].n_max > st->spp_max) st->spp_max = w[i].n_max;
+    n_sum += w[i].n_sum;
   }
-  st->total_rays = st->camera_rays + st->shadow_rays;
+  st->total_rays = st->camera_rays + st->shadow_rays + st->reflected_rays + st->refracted_rays;
   st->wall_seconds = seconds;
   st->rays_per_second = seconds > 0.0 ? (double)st->total_rays / seconds : 0.0;
   st->pixels = (uint64_t)jb->out->width * (uint64_t)jb->out->height;
+  st->spp_mean = st->pixels ? (double)n_sum / (double)st->pixels : 0.0;
+  if (st->spp_min == UINT32_MAX) st->spp_min = 0;
   st->spp = jb->plan.max_spp;
   st->min_spp = jb->plan.min_spp;
   st->samples = st->camera_rays;
+  st->bad_x = st->bad_y = -1;
+  if (bad != UINT64_MAX) {
+    uint64_t pix = bad >> 20;
+    st->bad_x = (int)(pix % (uint64_t)jb->out->width);
+    st->bad_y = (int)(pix / (uint64_t)jb->out->width);
+    st->bad_sample = (uint32_t)(bad & ((1u << 20) - 1));
+  }
   st->threads = n;
   st->tiles = jb->n_tiles;
+}
+
+/* The samples per pixel after pass i (0-based) of a progressive render: 1, 2, 4, … max. */
+static uint32_t pass_count(const pn_render_opts *o, uint32_t max, int i) {
+  if (!o->progressive) return max;
+  uint32_t v = i < 31 ? 1u << i : max;
+  return v < max ? v : max;
+}
+
+/* Write the sample-count and variance layers from the pixels' accumulators. */
+static void fill_layers(const job *jb, const pn_render_opts *o) {
+  size_t n = (size_t)jb->out->width * (size_t)jb->out->height;
+  for (size_t i = 0; i < n && jb->acc; i++) {
+    const pixel_acc *a = &jb->acc[i];
+    if (o->spp_layer) o->spp_layer[i] = (float)a->n;
+    if (o->var_layer)
+      o->var_layer[i] = a->kept > 1 ? (float)((a->m2[0] + a->m2[1] + a->m2[2]) /
+                                              (3.0 * (a->kept - 1) * a->kept))
+                                    : 0.0f;
+  }
+}
+
+/* Forget every sample (a stratified progressive pass starts again with its own grid). */
+static void job_clear(job *jb) {
+  size_t n = (size_t)jb->out->width * (size_t)jb->out->height;
+  if (jb->acc) memset(jb->acc, 0, n * sizeof *jb->acc);
+  if (jb->film) pn_film_clear(jb->film);
+}
+
+/* The passes: each brings every pixel to its count, then resolves and reports. */
+static int run_passes(job *jb, worker *w, int n, const pn_render_opts *o, pn_progress *prog,
+                      double start, int *passes) {
+  const bool restart = o->progressive && strcmp(jb->plan.sampler, "stratified") == 0;
+  const pn_sampler *base = jb->sampler;
+  double callbacks = 0.0;
+  int started = n;
+  for (int i = 0;; i++) {
+    uint32_t end = pass_count(o, jb->plan.max_spp, i);
+    pn_sampler *own = NULL;
+    double pass_start = pn_progress_now();
+    if (restart && i > 0) {
+      if (!(own = pn_sampler_new(jb->plan.sampler, end, o->seed))) return PN_RENDER_ENOMEM;
+      jb->sampler = own;
+      job_clear(jb);
+    }
+    jb->pass_end = end;
+    started = start_workers(jb, w, started);
+    if (started > 0) wait_workers(jb, w, started, prog);
+    jb->sampler = base;
+    pn_sampler_free(own);
+    if (started == 0) return PN_RENDER_ETHREAD;
+    *passes = i + 1;
+    if (jb->film) pn_film_resolve(jb->film, jb->out);
+    if (o->on_pass) {
+      double now = pn_progress_now();
+      uint64_t sum = 0;
+      uint32_t most = 0;
+      for (int k = 0; k < started; k++) {
+        sum += w[k].n_sum;
+        if (w[k].n_max > most) most = w[k].n_max;
+      }
+      pn_render_pass ps = {i + 1, most, restart ? now - pass_start : now - start - callbacks,
+                           (double)sum / ((double)jb->out->width * jb->out->height), jb->out};
+      int stop = o->on_pass(o->on_pass_user, &ps);
+      callbacks += pn_progress_now() - now;
+      if (stop) break;
+    }
+    if (end >= jb->plan.max_spp) break;
+  }
+  return started;
+}
+
+static int count_passes(const pn_render_opts *o, uint32_t max) {
+  int k = 1;
+  while (pass_count(o, max, k - 1) < max) k++;
+  return k;
 }
 
 /* Render with a prepared scene, sampler and plan. */
@@ -408,36 +536,50 @@ static int run(const pn_render_scene *rs, const pn_sampler *smp, const pn_render
   int tile = o->tile_size > 0 ? o->tile_size : DEFAULT_TILE;
   if (job_init(&jb, rs, smp, out, tile) != 0) return PN_RENDER_ENOMEM;
   jb.plan = *plan;
+  jb.adaptive = plan->min_spp < plan->max_spp && !o->progressive;
+  jb.track = jb.adaptive || o->var_layer;
+  size_t pixels = (size_t)out->width * (size_t)out->height;
+  if (o->progressive || o->spp_layer || o->var_layer)
+    jb.acc = calloc(pixels, sizeof *jb.acc);
   pn_filter filter;
   pn_film film;
   pn_filter_make(&filter, (pn_filter_kind)plan->filter_kind, plan->filter_width);
+  bool film_ok = true;
   if (!pn_filter_is_pixel_box(&filter)) {
-    if (pn_film_init(&film, out->width, out->height, &filter) != 0) {
-      job_destroy(&jb);
-      return PN_RENDER_ENOMEM;
-    }
-    jb.film = &film;
+    film_ok = pn_film_init(&film, out->width, out->height, &filter) == 0;
+    if (film_ok) jb.film = &film;
   }
   int n = thread_count(o, jb.n_tiles);
   worker *w = calloc((size_t)n, sizeof *w);
-  int started = 0;
-  if (w) {
+  int rc = PN_RENDER_ENOMEM;
+  if (w && film_ok && (jb.acc || !(o->progressive || o->spp_layer || o->var_layer))) {
+    for (int i = 0; i < n; i++) {
+      atomic_init(&w[i].rays_seen, 0);
+      w[i].bad_key = UINT64_MAX;
+    }
+    int passes = 0;
     pn_progress prog;
     pn_progress_begin(&prog, o->progress, o->quiet,
-                      (uint64_t)out->width * (uint64_t)out->height);
-    started = start_workers(&jb, w, n);
+                      (uint64_t)pixels * (uint64_t)count_passes(o, plan->max_spp));
+    int started = run_passes(&jb, w, n, o, &prog, start, &passes);
     if (started > 0) {
-      wait_workers(&jb, w, started, &prog);
-      if (jb.film) pn_film_resolve(jb.film, out);
+      fill_layers(&jb, o);
       double seconds = pn_progress_now() - start;
       pn_progress_end(&prog, atomic_load(&jb.pixels_done), rays_so_far(w, started));
-      if (stats) fill_stats(stats, w, started, &jb, seconds);
+      if (stats) {
+        fill_stats(stats, w, started, &jb, seconds);
+        stats->passes = passes;
+      }
+      rc = PN_RENDER_OK;
+    } else {
+      rc = started;
     }
   }
   free(w);
+  free(jb.acc);
   if (jb.film) pn_film_free(jb.film);
   job_destroy(&jb);
-  return !w ? PN_RENDER_ENOMEM : started == 0 ? PN_RENDER_ETHREAD : PN_RENDER_OK;
+  return rc;
 }
 
 void pn_render_opts_init(pn_render_opts *opts) { memset(opts, 0, sizeof *opts); }
@@ -514,7 +656,17 @@ void pn_render_stats_print(const pn_render_stats *st, FILE *f) {
             (unsigned)st->spp);
   else
     fprintf(f, "Pixels:       %15s  (%s samples, %u per pixel)\n", a, b, (unsigned)st->spp);
+  if (st->spp_max > 0 && st->spp_min != st->spp_max)
+    fprintf(f, "Samples/pixel: min %u, mean %.2f, max %u\n", (unsigned)st->spp_min,
+            st->spp_mean, (unsigned)st->spp_max);
   fprintf(f, "Camera rays:  %15s\n", c);
   fprintf(f, "Shadow rays:  %15s\n", d);
+  group(c, sizeof c, st->reflected_rays);
+  group(d, sizeof d, st->refracted_rays);
+  fprintf(f, "Reflected rays: %13s\n", c);
+  fprintf(f, "Refracted rays: %13s\n", d);
+  if (st->nonfinite > 0)
+    fprintf(f, "Dropped:      %15llu  NaN or infinite samples\n",
+            (unsigned long long)st->nonfinite);
   fprintf(f, "Total rays:   %15s  (%.3f Mrays/s)\n", e, st->rays_per_second * 1e-6);
 }

@@ -13,6 +13,8 @@
 #include "image.h"
 #include "scene.h"
 
+struct pn_render_pass;
+
 typedef struct pn_render_opts {
   int threads;            /* worker threads; 0 = one per online CPU */
   int tile_size;          /* edge of the square tiles in pixels; 0 = 32 */
@@ -31,7 +33,26 @@ typedef struct pn_render_opts {
   const char *filter;     /* --filter NAME[:WIDTH]; NULL = the scene's pixel_filter, else box 1 */
   bool quiet;             /* no progress display */
   FILE *progress;         /* where progress goes; NULL = stderr */
+  /* progressive rendering (--progressive): passes of 1, 2, 4, … samples per pixel up to the
+   * plan's maximum, every pixel brought to the pass's count (no adaptive stop); the image is
+   * resolved into out and on_pass is called after each pass. The Sobol' and random samplers
+   * continue their sequences; stratified restarts each pass with a g×g grid of its count. */
+  bool progressive;
+  int (*on_pass)(void *user, const struct pn_render_pass *pass);  /* nonzero stops; may be NULL */
+  void *on_pass_user;     /* handed to on_pass */
+  float *spp_layer;       /* NULL, or width·height floats: each pixel's camera samples */
+  float *var_layer;       /* NULL, or width·height floats: the variance of each pixel's mean,
+                             (s²_R + s²_G + s²_B) / 3 / n over its n finite samples */
 } pn_render_opts;
+
+/* One finished pass of a progressive render (or the whole of a single-pass render). */
+typedef struct pn_render_pass {
+  int index;              /* 1, 2, … */
+  uint32_t spp;           /* samples per pixel reached (the most any pixel took) */
+  double seconds;         /* render time so far, callbacks excluded; a stratified pass: its own */
+  double mean_spp;        /* samples taken per pixel, on average */
+  const pn_image *image;  /* the resolved image after this pass (linear, before any transfer) */
+} pn_render_pass;
 
 /* How a scene is sampled, worked out from the options and the scene (pn_render_plan). */
 typedef struct pn_render_plan {
@@ -53,12 +74,20 @@ typedef struct pn_render_stats {
   double wall_seconds;      /* from the start of pn_render to the last pixel */
   uint64_t camera_rays;     /* primary rays */
   uint64_t shadow_rays;     /* shadow rays */
+  uint64_t reflected_rays;  /* reflection rays (total internal reflection too) */
+  uint64_t refracted_rays;  /* transmitted and refracted rays */
   uint64_t total_rays;      /* all rays */
   double rays_per_second;   /* total_rays / wall_seconds */
   uint64_t pixels;          /* pixels rendered */
   uint64_t samples;         /* camera samples (all pixels) */
   uint32_t spp;             /* most samples per pixel allowed */
   uint32_t min_spp;         /* fewest samples per pixel (equal to spp: fixed count) */
+  uint32_t spp_min, spp_max;  /* samples per pixel actually taken: fewest and most */
+  double spp_mean;          /* samples per pixel actually taken, on average */
+  uint64_t nonfinite;       /* samples with a NaN, infinite or > FLT_MAX channel (dropped) */
+  int bad_x, bad_y;         /* the first such sample's pixel (row-major order), -1 if none */
+  uint32_t bad_sample;      /* and its sample index */
+  int passes;               /* progressive passes run (1 without --progressive) */
   int threads;              /* worker threads used */
   int tiles;                /* tiles the image was split into */
 } pn_render_stats;

@@ -1,5 +1,6 @@
 /* write_exr.c — the OpenEXR writer: linear scanline file, channels A B G R in HALF
- * (default) or FLOAT, ZIP compression, through the OpenEXRCore C API.
+ * (default) or FLOAT, plus any extra FLOAT layers (pn_image_write_exr_layers: per-pixel
+ * sample count, variance), ZIP compression, through the OpenEXRCore C API.
  * The library converts our float samples to HALF while packing each chunk.
  * Error messages give only the reason; pn_image_write adds the file name. */
 #define _POSIX_C_SOURCE 200809L
@@ -10,7 +11,9 @@
 #include <fcntl.h>
 #include <openexr.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 /* Our own stream, so errors (from us and from the library) land in msg. */
@@ -56,7 +59,14 @@ static int channel_offset(const char *name) {
   return -1;
 }
 
-static exr_result_t define_part(exr_context_t ctx, const pn_image *img, bool use_float) {
+/* The extra layers of one write. */
+typedef struct layers {
+  const pn_image_layer *v;
+  int n;
+} layers;
+
+static exr_result_t define_part(exr_context_t ctx, const pn_image *img, bool use_float,
+                                const layers *o) {
   int part = 0;
   exr_result_t rv = exr_add_part(ctx, NULL, EXR_STORAGE_SCANLINE, &part);
   if (rv == EXR_ERR_SUCCESS)
@@ -67,17 +77,31 @@ static exr_result_t define_part(exr_context_t ctx, const pn_image *img, bool use
   for (int i = 0; i < 4 && rv == EXR_ERR_SUCCESS; i++)
     rv = exr_add_channel(ctx, part, names[i], type,
                          i == 0 ? EXR_PERCEPTUALLY_LINEAR : EXR_PERCEPTUALLY_LOGARITHMIC, 1, 1);
+  for (int i = 0; i < o->n && rv == EXR_ERR_SUCCESS; i++)
+    rv = exr_add_channel(ctx, part, o->v[i].name, EXR_PIXEL_FLOAT,
+                         EXR_PERCEPTUALLY_LINEAR, 1, 1);
   if (rv == EXR_ERR_SUCCESS) rv = exr_write_header(ctx);
   return rv;
 }
 
 /* Point every channel of the pipeline at its sample in the chunk's first row. */
-static exr_result_t bind_channels(exr_encode_pipeline_t *enc, const pn_image *img, int start_y) {
+static exr_result_t bind_channels(exr_encode_pipeline_t *enc, const pn_image *img,
+                                  const layers *o, int start_y) {
   for (int c = 0; c < enc->channel_count; c++) {
     exr_coding_channel_info_t *ch = &enc->channels[c];
     int off = channel_offset(ch->channel_name);
-    if (off < 0) return EXR_ERR_INVALID_ARGUMENT;
     ch->user_data_type = EXR_PIXEL_FLOAT;
+    if (off < 0) {   /* an extra layer: one float per pixel */
+      int k = 0;
+      while (k < o->n && strcmp(o->v[k].name, ch->channel_name) != 0) k++;
+      if (k == o->n) return EXR_ERR_INVALID_ARGUMENT;
+      ch->user_bytes_per_element = 4;
+      ch->user_pixel_stride = (int32_t)sizeof(float);
+      ch->user_line_stride = img->width * (int32_t)sizeof(float);
+      ch->encode_from_ptr = (const uint8_t *)(o->v[k].data +
+                                              (size_t)start_y * (size_t)img->width);
+      continue;
+    }
     ch->user_bytes_per_element = 4;
     ch->user_pixel_stride = 4 * (int32_t)sizeof(float);
     ch->user_line_stride = img->width * 4 * (int32_t)sizeof(float);
@@ -87,7 +111,7 @@ static exr_result_t bind_channels(exr_encode_pipeline_t *enc, const pn_image *im
   return EXR_ERR_SUCCESS;
 }
 
-static exr_result_t write_chunks(exr_context_t ctx, const pn_image *img) {
+static exr_result_t write_chunks(exr_context_t ctx, const pn_image *img, const layers *o) {
   int32_t lines = 0;
   exr_result_t rv = exr_get_scanlines_per_chunk(ctx, 0, &lines);
   if (rv == EXR_ERR_SUCCESS && lines <= 0) rv = EXR_ERR_INVALID_ARGUMENT;
@@ -103,7 +127,7 @@ static exr_result_t write_chunks(exr_context_t ctx, const pn_image *img) {
     } else {
       rv = exr_encoding_update(ctx, 0, &cinfo, &enc);
     }
-    if (rv == EXR_ERR_SUCCESS) rv = bind_channels(&enc, img, cinfo.start_y);
+    if (rv == EXR_ERR_SUCCESS) rv = bind_channels(&enc, img, o, cinfo.start_y);
     if (rv == EXR_ERR_SUCCESS && !enc.convert_and_pack_fn)
       rv = exr_encoding_choose_default_routines(ctx, 0, &enc);
     if (rv == EXR_ERR_SUCCESS) rv = exr_encoding_run(ctx, 0, &enc);
@@ -115,8 +139,8 @@ static exr_result_t write_chunks(exr_context_t ctx, const pn_image *img) {
   return rv;
 }
 
-static int write_exr(const pn_image *img, const char *path, const pn_write_opts *opts,
-                     char *err, size_t errlen) {
+static int write_exr_file(const pn_image *img, const char *path, const pn_write_opts *opts,
+                          const layers *lay, char *err, size_t errlen) {
   if (!img->rgba || img->width <= 0 || img->height <= 0) {
     snprintf(err, errlen, "invalid image size %dx%d", img->width, img->height);
     return -1;
@@ -134,8 +158,8 @@ static int write_exr(const pn_image *img, const char *path, const pn_write_opts 
   init.write_fn = exr_out_write;
   exr_context_t ctx = NULL;
   exr_result_t rv = exr_start_write(&ctx, path, EXR_WRITE_FILE_DIRECTLY, &init);
-  if (rv == EXR_ERR_SUCCESS) rv = define_part(ctx, img, opts->exr_float);
-  if (rv == EXR_ERR_SUCCESS) rv = write_chunks(ctx, img);
+  if (rv == EXR_ERR_SUCCESS) rv = define_part(ctx, img, opts->exr_float, lay);
+  if (rv == EXR_ERR_SUCCESS) rv = write_chunks(ctx, img, lay);
   if (ctx) {
     /* exr_finish writes the chunk offset table, so its result matters */
     exr_result_t frv = exr_finish(&ctx);
@@ -155,4 +179,39 @@ static int write_exr(const pn_image *img, const char *path, const pn_write_opts 
   return 0;
 }
 
+static int write_exr(const pn_image *img, const char *path, const pn_write_opts *opts,
+                     char *err, size_t errlen) {
+  layers none = {NULL, 0};
+  return write_exr_file(img, path, opts, &none, err, errlen);
+}
+
 const pn_writer pn_writer_exr = {"exr", ".exr", write_exr};
+
+int pn_image_write_exr_layers(const pn_image *img, const char *path, const pn_write_opts *opts,
+                              const pn_image_layer *v, int n, char *err, size_t errlen) {
+  char tmp[4096];
+  if (snprintf(tmp, sizeof tmp, "%s.XXXXXX", path) >= (int)sizeof tmp) {
+    snprintf(err, errlen, "cannot write '%s': name too long", path);
+    return -1;
+  }
+  int fd = mkstemp(tmp);
+  if (fd < 0) {
+    snprintf(err, errlen, "cannot write '%s': %s", path, strerror(errno));
+    return -1;
+  }
+  (void)fchmod(fd, 0644);
+  close(fd);
+  layers lay = {v, n};
+  char why[512] = "";
+  int rc = write_exr_file(img, tmp, opts, &lay, why, sizeof why);
+  if (rc == 0 && rename(tmp, path) != 0) {
+    snprintf(why, sizeof why, "%s", strerror(errno));
+    rc = -1;
+  }
+  if (rc != 0) {
+    snprintf(err, errlen, "cannot write '%s': %s", path, why);
+    unlink(tmp);
+    return -1;
+  }
+  return 0;
+}

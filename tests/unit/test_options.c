@@ -542,6 +542,21 @@ static void remove_tmpdir(void) {
   if (rmdir(tmpdir) != 0) perror(tmpdir);
 }
 
+/* issue 7: progressive rendering, the error log, the statistics layers */
+static void test_accuracy_options(void) {
+  pn_options o;
+  CHECK(PARSE(&o, "s.pov") == 0);
+  CHECK(!o.progressive && !o.stats_layers && o.reference == NULL && o.error_log == NULL);
+  pn_options_free(&o);
+  CHECK(PARSE(&o, "s.pov", "--progressive", "--reference", "ref.exr", "--error-log=e.csv",
+              "--stats-layers") == 0);
+  CHECK(o.progressive && o.stats_layers && streq(o.reference, "ref.exr"));
+  CHECK(streq(o.error_log, "e.csv"));
+  pn_options_free(&o);
+  EXPECT_ERROR("missing value", "s.pov", "--reference");
+  EXPECT_ERROR("takes no value", "s.pov", "--progressive=1");
+}
+
 int main(void) {
   const char *base = getenv("TMPDIR");
   if (!base || strlen(base) >= 40) base = "/tmp";
@@ -554,6 +569,7 @@ int main(void) {
   test_order_and_mixing();
   test_errors();
   test_drt_options();
+  test_accuracy_options();
   test_ini();
   test_finish();
   test_usage();
