@@ -1,5 +1,5 @@
 /* normal.c — surface normal perturbation: the noise-gradient forms of bumps, dents and
- * wrinkles, the circular waves of ripples and waves, the slope of any other pattern by
+ * wrinkles, the circular waves of ripples and waves, quilted's cell offsets, the slope of any other pattern by
  * finite differences, block patterns choosing sub-normals and normal maps blending them. */
 #include <math.h>
 #include "noise.h"
@@ -73,6 +73,7 @@ static pn_vec3 slope(const pn_normal *nm, pn_vec3 p) {
   case PN_PATTERN_RIPPLES: return wave_slope(q, &nm->mods, false);
   case PN_PATTERN_WAVES: return wave_slope(q, &nm->mods, true);
   case PN_PATTERN_WRINKLES: return wrinkles_slope(q);
+  case PN_PATTERN_QUILTED: return pn_pattern_quilt_vector(&nm->mods, q);
   default: return pn_v3_scale(pattern_slope(nm, p), -PATTERN_TILT);
   }
 }

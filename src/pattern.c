@@ -107,15 +107,20 @@ static double spiral(pn_vec3 p, double arms, bool two) {
   return 0.5 * (v1 + v2);
 }
 
-/* quilted, measured against POV-Ray 3.7: v is the point's offset from its unit cell's centre;
- * the cubic c(t) = t^3 + 3 c0 t (1-t)^2 + 3 c1 t^2 (1-t) of |v| scales the sum of |v|'s
- * components, normalised by 3 sqrt(3) / 2. */
-static double quilted(pn_vec3 p, const pn_pattern_mods *m) {
+/* quilted's offset from the unit cell's centre, scaled by the control cubic of its length
+ * c(t) = t^3 + 3 c0 t (1-t)^2 + 3 c1 t^2 (1-t): the normal form's perturbation. */
+pn_vec3 pn_pattern_quilt_vector(const pn_pattern_mods *m, pn_vec3 p) {
   double c0 = m->value[0], c1 = m->value[1];
   pn_vec3 v = pn_v3(frac(p.x) - 0.5, frac(p.y) - 0.5, frac(p.z) - 0.5);
   double t = pn_v3_len(v), u = 1.0 - t;
-  double c = t * t * t + 3.0 * c0 * t * u * u + 3.0 * c1 * t * t * u;
-  return c * (fabs(v.x) + fabs(v.y) + fabs(v.z)) * (2.0 / (3.0 * sqrt(3.0)));
+  return pn_v3_scale(v, t * t * t + 3.0 * c0 * t * u * u + 3.0 * c1 * t * t * u);
+}
+
+/* quilted, measured against POV-Ray 3.7: the sum of the scaled offset's components,
+ * normalised by 3 sqrt(3) / 2. */
+static double quilted(pn_vec3 p, const pn_pattern_mods *m) {
+  pn_vec3 v = pn_pattern_quilt_vector(m, p);
+  return (fabs(v.x) + fabs(v.y) + fabs(v.z)) * (2.0 / (3.0 * sqrt(3.0)));
 }
 
 /* ---- noise patterns */

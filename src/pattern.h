@@ -35,6 +35,10 @@ double pn_pattern_eval(pn_pattern pat, const pn_pattern_mods *m, pn_vec3 p);
 #define PN_PATTERN_N_SOURCES 10
 pn_vec3 pn_pattern_source(int i);
 
+/* quilted's perturbation at p: the offset from the unit cell's centre scaled by the cubic of
+ * control0 and control1 of its length (the pattern is the sum of its components). */
+pn_vec3 pn_pattern_quilt_vector(const pn_pattern_mods *m, pn_vec3 p);
+
 /* Fill mods with POV-Ray's defaults for pat (octaves 6, omega 0.5, lambda 2, frequency 1,
  * brick_size <8,3,4.5> and mortar 0.5, spiral arms 1, agate_turb 1, quilted control 1 1,
  * gradient vector x …). For tests and hand-built scenes. */
