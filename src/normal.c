@@ -1,6 +1,7 @@
 /* normal.c — surface normal perturbation: the noise-gradient forms of bumps, dents and
- * wrinkles, the circular waves of ripples and waves, quilted's cell offsets, the slope of any other pattern by
- * finite differences, block patterns choosing sub-normals and normal maps blending them. */
+ * wrinkles, the circular waves of ripples and waves, quilted's cell offsets, the slope of any
+ * other pattern by finite differences, block patterns choosing sub-normals and normal maps
+ * blending them. */
 #include <math.h>
 #include "noise.h"
 #include "normal.h"
