@@ -97,13 +97,15 @@ static double leopard(pn_vec3 p) {
   return s * s;
 }
 
-/* spiral1: arms winding about z, advancing along z; spiral2: two opposed sets. */
+/* spiral1: arms winding about z, advancing along z; spiral2: two opposed sets. Measured
+ * against POV-Ray 3.7: r + arms * angle + z, the angle in turns from -y towards +x; the
+ * default wave is the triangle. */
 static double spiral(pn_vec3 p, double arms, bool two) {
   double r = sqrt(p.x * p.x + p.y * p.y);
-  double a = atan2(p.y, p.x) / TWO_PI;
-  double v1 = frac(p.z + r + arms * a);
+  double a = atan2(p.y, p.x) / TWO_PI + 0.25;
+  double v1 = p.z + r + arms * a;
   if (!two) return v1;
-  double v2 = frac(p.z + r - arms * a);
+  double v2 = p.z + r - arms * a;
   return 0.5 * (v1 + v2);
 }
 
@@ -278,7 +280,10 @@ pn_vec3 pn_pattern_warp(pn_pattern pat, const pn_pattern_mods *m, pn_vec3 p) {
 }
 
 static pn_wave default_wave(pn_pattern pat) {
-  return pat == PN_PATTERN_MARBLE || pat == PN_PATTERN_WOOD ? PN_WAVE_TRIANGLE : PN_WAVE_RAMP;
+  return pat == PN_PATTERN_MARBLE || pat == PN_PATTERN_WOOD || pat == PN_PATTERN_SPIRAL1 ||
+                 pat == PN_PATTERN_SPIRAL2
+             ? PN_WAVE_TRIANGLE
+             : PN_WAVE_RAMP;
 }
 
 double pn_pattern_wave(pn_pattern pat, const pn_pattern_mods *m, double raw) {
