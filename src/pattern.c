@@ -7,6 +7,7 @@
 #include "noise.h"
 #include "pattern.h"
 #include "texture.h"
+#include "xform.h"
 
 #define TWO_PI (2.0 * M_PI)
 
@@ -270,11 +271,17 @@ pn_vec3 pn_pattern_warp(pn_pattern pat, const pn_pattern_mods *m, pn_vec3 p) {
     pn_vec3 d = pn_noise_dturbulence(p, octaves(m), m->omega, m->lambda);
     p = pn_v3_add(p, pn_v3_mul(d, m->turbulence));
   }
-  for (int i = 0; i < m->n_warps; i++) {
+  /* The pattern is warped, then transformed by what follows the warp: a point in pattern
+   * space (all transformations undone) is taken back through the transformations given
+   * before the warp, displaced, and brought back. The last warp acts on the point first. */
+  for (int i = m->n_warps - 1; i >= 0; i--) {
     const pn_warp *w = &m->warps[i];
     int oct = w->octaves > 0 ? (w->octaves > 10 ? 10 : w->octaves) : 6;
+    bool moved = !pn_xform_is_identity(&w->before);
+    if (moved) p = pn_xform_point(&w->before, p);
     pn_vec3 d = pn_noise_dturbulence(p, oct, w->omega, w->lambda);
     p = pn_v3_add(p, pn_v3_mul(d, w->turbulence));
+    if (moved) p = pn_xform_inv_point(&w->before, p);
   }
   return p;
 }
