@@ -128,23 +128,25 @@ static double quilted(pn_vec3 p, const pn_pattern_mods *m) {
 
 /* ---- noise patterns */
 
+/* granite and wrinkles are fitted to POV-Ray 3.7's value statistics over a plane (granite:
+ * mean 0.40, deviation 0.16; wrinkles: mean 0.52, deviation 0.13, both fine-grained), as
+ * penumbra's noise is not POV-Ray's. */
 static double granite(pn_vec3 p) {
   double sum = 0.0, f = 1.0;
   for (int i = 0; i < 6; i++) {
     sum += fabs(0.5 - pn_noise_noise(pn_v3_scale(p, 4.0 * f))) / f;
     f *= 2.0;
   }
-  return sum;
+  return 1.85 * sum;
 }
 
 static double wrinkles(pn_vec3 p) {
-  double sum = 0.0, f = 1.0;
+  double sum = 0.5, f = 1.0;
   for (int i = 0; i < 10; i++) {
-    sum += fabs(2.0 * pn_noise_noise(pn_v3_scale(p, f)) - 1.0) / f;
+    sum += (pn_noise_noise(pn_v3_scale(p, f)) - 0.5) * 0.85 / f;
     f *= 2.0;
   }
-  double v = sum * 0.5;
-  return v > 1.0 ? 1.0 : v;
+  return sum < 0.0 ? 0.0 : sum > 1.0 ? 1.0 : sum;
 }
 
 /* A deterministic pseudo-random point in the unit cell (i, j, k). */
