@@ -146,13 +146,15 @@ static double next_float_or(pn_cursor *c, double dflt) {
   return dflt;
 }
 
-static void warp_block(pn_eval *ev, const pn_ast *block, pn_pattern_mods *m) {
+/* warp { turbulence … }; `current` is the pattern's transformation so far: the warp acts
+ * between it and the transformations given after the warp. */
+static void warp_block(pn_eval *ev, const pn_ast *block, pn_pattern_mods *m, const pn_xform *current) {
   pn_warp w;
   memset(&w, 0, sizeof w);
   w.octaves = 6;
   w.omega = 0.5;
   w.lambda = 2.0;
-  pn_xform_identity(&w.before);
+  w.before = *current;
   pn_cursor c;
   pn_cursor_init(&c, ev, block->a);
   for (pn_item it = pn_cursor_next(&c); it.kind != PN_ITEM_END; it = pn_cursor_next(&c)) {
@@ -173,8 +175,12 @@ static void warp_block(pn_eval *ev, const pn_ast *block, pn_pattern_mods *m) {
 }
 
 /* A modifier shared by every pattern (and the pattern's own arguments); false if it is none. */
-static bool pattern_mod(pn_eval *ev, pn_cursor *c, const pn_item *it, pn_pattern_mods *m) {
-  if (it->kind == PN_ITEM_BLOCK && it->kw == PN_KW_WARP) { warp_block(ev, it->node, m); return true; }
+static bool pattern_mod(pn_eval *ev, pn_cursor *c, const pn_item *it, pn_pattern_mods *m,
+                        const pn_xform *current) {
+  if (it->kind == PN_ITEM_BLOCK && it->kw == PN_KW_WARP) {
+    warp_block(ev, it->node, m, current);
+    return true;
+  }
   if (it->kind != PN_ITEM_WORD) return false;
   switch (it->kw) {
   case PN_KW_TURBULENCE: m->turbulence = pn_cursor_vector(c, "the turbulence"); return true;
@@ -449,7 +455,7 @@ pn_pigment *pn_eval_pigment(pn_eval *ev, const pn_ast *block, const pn_pigment *
       pn_diag_warning(it.loc, "quick_color is ignored: penumbra has no preview render");
     } else if (pn_eval_transform_item(ev, &c, &it, &t)) {
       pn_pigment_transform(p, &t);
-    } else if (pattern_mod(ev, &c, &it, &p->mods)) {
+    } else if (pattern_mod(ev, &c, &it, &p->mods, &p->xform)) {
       /* modifier stored */
     } else if (it.kind == PN_ITEM_WORD || it.kind == PN_ITEM_BLOCK) {
       if (pn_keyword_class(it.kw) == PN_KWC_UNSUPPORTED) pn_eval_unexpected(ev, &it, "a pigment");
@@ -499,7 +505,7 @@ pn_normal *pn_eval_normal(pn_eval *ev, const pn_ast *block, const pn_normal *bas
       n->normal_map = eval_map(ev, it.node, PN_MAP_NORMAL);
     } else if (pn_eval_transform_item(ev, &c, &it, &t)) {
       normal_transform(n, &t);
-    } else if (pattern_mod(ev, &c, &it, &n->mods)) {
+    } else if (pattern_mod(ev, &c, &it, &n->mods, &n->xform)) {
       /* stored */
     } else if (it.kind == PN_ITEM_WORD || it.kind == PN_ITEM_BLOCK) {
       if (pn_keyword_class(it.kw) == PN_KWC_UNSUPPORTED) pn_eval_unexpected(ev, &it, "a normal");
@@ -714,7 +720,7 @@ pn_texture *pn_eval_texture(pn_eval *ev, const pn_ast *block, const pn_texture *
       t->map->color_map = eval_map(ev, it.node, PN_MAP_TEXTURE);
     } else if (pn_eval_transform_item(ev, &c, &it, &x)) {
       pn_texture_transform(t, &x);
-    } else if (t->map && pattern_mod(ev, &c, &it, &t->map->mods)) {
+    } else if (t->map && pattern_mod(ev, &c, &it, &t->map->mods, &t->map->xform)) {
       /* stored */
     } else if (it.kind == PN_ITEM_BLOCK || it.kind == PN_ITEM_WORD) {
       if (pn_keyword_class(it.kw) == PN_KWC_UNSUPPORTED) pn_eval_unexpected(ev, &it, "a texture");
