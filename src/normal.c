@@ -17,6 +17,16 @@
  * the accuracy 0.02, not divided by it, times 5). */
 #define PATTERN_TILT (5.0 * 4.0 / 3.0 * PN_NORMAL_DELTA)
 
+/* The strength of each built-in normal form, measured against POV-Ray 3.7 (the shading
+ * deviation of a plane under an oblique light, bump 0.5): penumbra's vector noise is about 1.2
+ * times POV-Ray's, ripples and waves were 1.3 and 5.2 times too weak. */
+#define DNOISE_SCALE 0.84
+#define RIPPLES_SCALE 1.3
+#define WAVES_SCALE 5.2
+/* wrinkles: |vector noise| summed over octaves is biased (every component positive, as in
+ * POV-Ray: a mean tilt of about 0.25 towards +x and +y at bump 0.5); scaled to its measure */
+#define WRINKLES_SCALE 0.85
+
 /* The perturbation of the circular waves: the sum of each source's radial direction times the
  * slope of its wave. cosine: ripples (sine slope of a sawtooth-like ring), waves. */
 static pn_vec3 wave_slope(pn_vec3 p, const pn_pattern_mods *m, bool waves) {
@@ -29,17 +39,18 @@ static pn_vec3 wave_slope(pn_vec3 p, const pn_pattern_mods *m, bool waves) {
     double k = waves ? -sin(ph) / (i + 1.0) : cos(ph);
     s = pn_v3_madd(s, d, k / len);
   }
-  return pn_v3_scale(s, 1.0 / N_SOURCES);
+  return pn_v3_scale(s, (waves ? WAVES_SCALE : RIPPLES_SCALE) / N_SOURCES);
 }
 
 static pn_vec3 wrinkles_slope(pn_vec3 p) {
   pn_vec3 s = pn_v3(0, 0, 0);
   double f = 1.0;
   for (int i = 0; i < 10; i++) {
-    s = pn_v3_madd(s, pn_noise_dnoise(pn_v3_scale(p, f)), 1.0 / f);
+    pn_vec3 d = pn_noise_dnoise(pn_v3_scale(p, f));
+    s = pn_v3_madd(s, pn_v3(fabs(d.x), fabs(d.y), fabs(d.z)), 1.0 / f);
     f *= 2.0;
   }
-  return s;
+  return pn_v3_scale(s, WRINKLES_SCALE);
 }
 
 /* The gradient of a pattern's value at p by central differences. */
@@ -66,10 +77,10 @@ static pn_vec3 transpose_mul(const pn_xform *t, pn_vec3 n) {
 static pn_vec3 slope(const pn_normal *nm, pn_vec3 p) {
   pn_vec3 q = pn_pattern_warp(nm->pattern, &nm->mods, p);
   switch (nm->pattern) {
-  case PN_PATTERN_BUMPS: return pn_noise_dnoise(q);
-  case PN_PATTERN_DENTS: {
+  case PN_PATTERN_BUMPS: return pn_v3_scale(pn_noise_dnoise(q), DNOISE_SCALE);
+  case PN_PATTERN_DENTS: {   /* noise^3 times the vector noise (was 4 times that: too strong) */
     double n = pn_noise_noise(q);
-    return pn_v3_scale(pn_noise_dnoise(q), n * n * n * 4.0);
+    return pn_v3_scale(pn_noise_dnoise(q), n * n * n * DNOISE_SCALE);
   }
   case PN_PATTERN_RIPPLES: return wave_slope(q, &nm->mods, false);
   case PN_PATTERN_WAVES: return wave_slope(q, &nm->mods, true);
