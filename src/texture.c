@@ -55,6 +55,53 @@ pn_color5 pn_map_color(const pn_map *map, double value) {
                   : mix5(map->entries[lo].color, map->entries[hi].color, t);
 }
 
+/* ---- POV-Ray 3.7's default colour maps (patterns without a map), measured by sampling
+ * each pattern at a known value (frequency ~0, phase = value). */
+
+typedef struct def_entry { double v, r, g, b; } def_entry;
+
+static const def_entry radial_map[] = {
+  {0.0, 0, 1, 1}, {1.0 / 3.0, 1, 1, 0}, {2.0 / 3.0, 1, 0, 1}, {1.0, 0, 1, 1}};
+static const def_entry bozo_map[] = {
+  {0.0, 1, 1, 1}, {0.4, 1, 1, 1}, {0.4, 0, 1, 0}, {0.6, 0, 1, 0}, {0.6, 0, 0, 1},
+  {0.8, 0, 0, 1}, {0.8, 1, 0, 0}, {1.0, 1, 0, 0}};
+static const def_entry wood_map[] = {
+  {0.0, 0.666, 0.312, 0.2}, {0.6, 0.666, 0.312, 0.2}, {0.6, 0.4, 0.133, 0.066},
+  {1.0, 0.4, 0.133, 0.066}};
+static const def_entry marble_map[] = {
+  {0.0, 0.9, 0.8, 0.8}, {0.9, 0.9, 0.08, 0.08}, {0.9, 0, 0, 0}, {1.0, 0, 0, 0}};
+static const def_entry agate_map[] = {
+  {0.0, 1, 1, 1}, {0.5, 0.95, 0.75, 0.5}, {0.5, 0.9, 0.7, 0.5}, {0.6, 0.9, 0.7, 0.4},
+  {0.6, 1, 0.7, 0.4}, {1.0, 0.6, 0.3, 0}};
+
+#define DEF_MAP(a) (e = (a), n = (int)(sizeof(a) / sizeof((a)[0])))
+
+/* The default map's colour of pattern pat at value (black to white for most patterns). */
+static pn_color5 default_map_color(pn_pattern pat, double value) {
+  const def_entry *e;
+  int n;
+  switch (pat) {
+  case PN_PATTERN_RADIAL: DEF_MAP(radial_map); break;
+  case PN_PATTERN_BOZO: DEF_MAP(bozo_map); break;
+  case PN_PATTERN_WOOD: DEF_MAP(wood_map); break;
+  case PN_PATTERN_MARBLE: DEF_MAP(marble_map); break;
+  case PN_PATTERN_AGATE: DEF_MAP(agate_map); break;
+  default: return pn_map_color(NULL, value);
+  }
+  pn_color5 c = black5();
+  double v = value < 0.0 ? 0.0 : value > 1.0 ? 1.0 : value;
+  if (!(v == v)) v = 0.0;
+  int i = 0;
+  while (i + 1 < n - 1 && e[i + 1].v <= v) i++;
+  double span = e[i + 1].v - e[i].v, t = span > 0.0 ? (v - e[i].v) / span : 1.0;
+  if (t < 0.0) t = 0.0;
+  if (t > 1.0) t = 1.0;
+  c.c[0] = e[i].r + (e[i + 1].r - e[i].r) * t;
+  c.c[1] = e[i].g + (e[i + 1].g - e[i].g) * t;
+  c.c[2] = e[i].b + (e[i + 1].b - e[i].b) * t;
+  return c;
+}
+
 /* ---- image maps */
 
 static pn_color5 pixel(const pn_image *img, long x, long y) {
@@ -149,6 +196,7 @@ static pn_color5 pigment_at(const pn_pigment *pig, pn_vec3 wp, int depth) {
       if (lo == hi || t == 0.0) return a;
       return mix5(a, pigment_at(pig->pigment_map->entries[hi].pigment, wp, depth + 1), t);
     }
+    if (!pig->color_map || pig->color_map->n <= 0) return default_map_color(pig->pattern, v);
     return pn_map_color(pig->color_map, v);
   }
 }
