@@ -429,10 +429,11 @@ static pn_rgb shade_part(const pn_render_scene *rs, const surface *s, const pn_t
   pn_rgb col = local_light(rs, s, f, pig, n, att, st.depth, ctx);
   if (reflective && can_recurse) {
     pn_rgb rc = reflect_ray(rs, s, n, pn_rgb_mul(pt->weight, refl), f->blur_reflect, st, ctx);
-    if (f->reflection_exponent != 1.0 && f->reflection_exponent > 0.0)
-      rc = pn_rgb_make(pow(fmax(rc.r, 0.0), f->reflection_exponent),
-                       pow(fmax(rc.g, 0.0), f->reflection_exponent),
-                       pow(fmax(rc.b, 0.0), f->reflection_exponent));
+    if (f->reflection_exponent != 1.0 && f->reflection_exponent > 0.0) {
+      /* POV-Ray 3.7 (measured): reflectivity * colour^(1 / exponent) */
+      double e = 1.0 / f->reflection_exponent;
+      rc = pn_rgb_make(pow(fmax(rc.r, 0.0), e), pow(fmax(rc.g, 0.0), e), pow(fmax(rc.b, 0.0), e));
+    }
     col = pn_rgb_add(col, pn_rgb_mul(refl, rc));
   }
   if (pt->bottom && max3(trans) > 0.0 && can_recurse)
