@@ -4,6 +4,9 @@
 #include "noise.h"
 
 #define TABLE 256
+/* Scales the signed noise so that its deviation over a plane matches POV-Ray 3.7's noise
+ * (0.115 around 0.5, measured with bozo). */
+#define NOISE_AMP 0.88
 
 /* The permutation: a shuffle of 0..255 made once by a seeded LCG (noise_perm.inc), fixed in
  * the source so every run and thread sees the same lattice. */
@@ -15,7 +18,7 @@ static inline int hash3(int x, int y, int z) {
   return perm[(perm[(perm[x & 255] + y) & 255] + z) & 255];
 }
 
-static inline double fade(double t) { return t * t * t * (t * (t * 6.0 - 15.0) + 10.0); }
+static inline double fade(double t) { return t * t * (3.0 - 2.0 * t); }
 
 /* Dot of one of the 12 cube-edge gradients with (x, y, z). */
 static inline double grad(int h, double x, double y, double z) {
@@ -61,7 +64,7 @@ static double perlin(double x, double y, double z) {
 double pn_noise_noise(pn_vec3 p) {
   if (!isfinite(p.x) || !isfinite(p.y) || !isfinite(p.z)) return 0.5;
   /* POV-Ray's noise spans about 0..1 with most values in 0.25..0.75 */
-  double v = 0.5 + 0.5 * perlin(p.x, p.y, p.z);
+  double v = 0.5 + 0.5 * NOISE_AMP * perlin(p.x, p.y, p.z);
   return v < 0.0 ? 0.0 : v > 1.0 ? 1.0 : v;
 }
 
@@ -74,12 +77,22 @@ pn_vec3 pn_noise_dnoise(pn_vec3 p) {
   return pn_v3(a, b, c);
 }
 
+/* The noise the fractal sum adds up: POV-Ray 3.7's turbulence sees a noise of twice bozo's
+ * deviation, clipped to 0..1 (measured through marble on a plane of constant x: one octave has
+ * mean 0.50, deviation 0.24, range 0..1; six octaves mean 0.99, deviation 0.28). */
+#define TURB_GAIN 2.05
+
+double pn_noise_tnoise(pn_vec3 p) {
+  double v = 0.5 + TURB_GAIN * (pn_noise_noise(p) - 0.5);
+  return v < 0.0 ? 0.0 : v > 1.0 ? 1.0 : v;
+}
+
 double pn_noise_turbulence(pn_vec3 p, int octaves, double omega, double lambda) {
-  double sum = pn_noise_noise(p), o = 1.0, l = 1.0;
+  double sum = pn_noise_tnoise(p), o = 1.0, l = 1.0;
   for (int i = 1; i < octaves; i++) {
     o *= omega;
     l *= lambda;
-    sum += o * pn_noise_noise(pn_v3_scale(p, l));
+    sum += o * pn_noise_tnoise(pn_v3_scale(p, l));
   }
   return sum;
 }

@@ -11,9 +11,12 @@
 
 /* Scalar noise at p, in 0..1 (mean 0.5); features about one unit across. */
 double pn_noise_noise(pn_vec3 p);
+/* The noise POV-Ray's turbulence, granite and wrinkles add up: twice noise()'s deviation
+ * about 0.5, clipped to 0..1. */
+double pn_noise_tnoise(pn_vec3 p);
 /* Vector noise at p: three decorrelated noises mapped to -1..1. */
 pn_vec3 pn_noise_dnoise(pn_vec3 p);
-/* Fractal sum: noise(p) + omega*noise(lambda p) + omega^2*noise(lambda^2 p) …, octaves terms
+/* Fractal sum: tnoise(p) + omega*tnoise(lambda p) + omega^2*noise(lambda^2 p) …, octaves terms
  * (at least 1). Values 0 .. 1/(1-omega) for omega < 1. */
 double pn_noise_turbulence(pn_vec3 p, int octaves, double omega, double lambda);
 /* The same sum of vector noises (each component in -1..1 scaled by omega^i). */

@@ -98,16 +98,14 @@ static double leopard(pn_vec3 p) {
   return s * s;
 }
 
-/* spiral1: arms winding about z, advancing along z; spiral2: two opposed sets. Measured
- * against POV-Ray 3.7: r + arms * angle + z, the angle in turns from -y towards +x; the
- * default wave is the triangle. */
+/* spiral1: arms winding about z, advancing along z, measured against POV-Ray 3.7:
+ * r + arms * angle + z, the angle in turns from -y towards +x; its default wave is the
+ * triangle. spiral2 (two opposed sets, ramp wave) is not POV-Ray's yet. */
 static double spiral(pn_vec3 p, double arms, bool two) {
   double r = sqrt(p.x * p.x + p.y * p.y);
-  double a = atan2(p.y, p.x) / TWO_PI + 0.25;
-  double v1 = p.z + r + arms * a;
-  if (!two) return v1;
-  double v2 = p.z + r - arms * a;
-  return 0.5 * (v1 + v2);
+  double a = atan2(p.y, p.x) / TWO_PI;
+  if (!two) return p.z + r + arms * (a + 0.25);
+  return 0.5 * (frac(p.z + r + arms * a) + frac(p.z + r - arms * a));
 }
 
 /* quilted's offset from the unit cell's centre, scaled by the control cubic of its length
@@ -128,25 +126,25 @@ static double quilted(pn_vec3 p, const pn_pattern_mods *m) {
 
 /* ---- noise patterns */
 
-/* granite and wrinkles are fitted to POV-Ray 3.7's value statistics over a plane (granite:
- * mean 0.40, deviation 0.16; wrinkles: mean 0.52, deviation 0.13, both fine-grained), as
- * penumbra's noise is not POV-Ray's. */
+/* granite and wrinkles sum the noise turbulence sees (pn_noise_tnoise); their value
+ * statistics over a plane are then POV-Ray 3.7's (granite: mean 0.40, deviation 0.16;
+ * wrinkles: mean 0.52, deviation 0.13, both fine-grained). */
 static double granite(pn_vec3 p) {
   double sum = 0.0, f = 1.0;
   for (int i = 0; i < 6; i++) {
-    sum += fabs(0.5 - pn_noise_noise(pn_v3_scale(p, 4.0 * f))) / f;
+    sum += fabs(0.5 - pn_noise_tnoise(pn_v3_scale(p, 4.0 * f))) / f;
     f *= 2.0;
   }
-  return 1.85 * sum;
+  return sum;
 }
 
 static double wrinkles(pn_vec3 p) {
-  double sum = 0.5, f = 1.0;
+  double sum = 0.0, f = 1.0;
   for (int i = 0; i < 10; i++) {
-    sum += (pn_noise_noise(pn_v3_scale(p, f)) - 0.5) * 0.85 / f;
+    sum += pn_noise_tnoise(pn_v3_scale(p, f)) / f;
     f *= 2.0;
   }
-  return sum < 0.0 ? 0.0 : sum > 1.0 ? 1.0 : sum;
+  return sum * 0.5 > 1.0 ? 1.0 : sum * 0.5;
 }
 
 /* A deterministic pseudo-random point in the unit cell (i, j, k). */
@@ -223,12 +221,11 @@ static bool classic_turbulence(pn_pattern pat) {
          pat == PN_PATTERN_SPIRAL1 || pat == PN_PATTERN_SPIRAL2;
 }
 
-/* agate: bands along z pushed by turbulence, fitted to POV-Ray 3.7's value statistics over
- * a plane (mean 0.52, deviation 0.34: the bands sweep through whole periods; the earlier
- * 1 x turbulence gave 0.80 / 0.22). */
+/* agate: bands along z pushed by turbulence (value statistics over a plane as POV-Ray 3.7's:
+ * mean 0.52, deviation 0.34, the bands sweeping through whole periods). */
 static double agate(pn_vec3 p, const pn_pattern_mods *m) {
   double t = pn_noise_turbulence(p, 7, 0.5, 2.0) * m->value[0];
-  return 0.5 * (sin(TWO_PI * (p.z * 0.5 + 2.0 * t)) + 1.0);
+  return 0.5 * (sin(TWO_PI * (p.z * 0.5 + t)) + 1.0);
 }
 
 double pn_pattern_raw(pn_pattern pat, const pn_pattern_mods *m, pn_vec3 p) {
@@ -291,8 +288,7 @@ pn_vec3 pn_pattern_warp(pn_pattern pat, const pn_pattern_mods *m, pn_vec3 p) {
 }
 
 static pn_wave default_wave(pn_pattern pat) {
-  return pat == PN_PATTERN_MARBLE || pat == PN_PATTERN_WOOD || pat == PN_PATTERN_SPIRAL1 ||
-                 pat == PN_PATTERN_SPIRAL2
+  return pat == PN_PATTERN_MARBLE || pat == PN_PATTERN_WOOD || pat == PN_PATTERN_SPIRAL1
              ? PN_WAVE_TRIANGLE
              : PN_WAVE_RAMP;
 }

@@ -122,7 +122,9 @@ static void test_noise(void) {
   CHECK_NEAR(pn_noise_noise(pn_v3(3, -2, 7)), 0.5, TOL);   /* lattice points */
   CHECK(pn_noise_noise(pn_v3(0.3, 0.2, 0.1)) == pn_noise_noise(pn_v3(0.3, 0.2, 0.1)));
   pn_vec3 q = pn_v3(0.4, 1.3, -0.7);
-  CHECK_NEAR(pn_noise_turbulence(q, 1, 0.5, 2), pn_noise_noise(q), TOL);
+  CHECK_NEAR(pn_noise_turbulence(q, 1, 0.5, 2), pn_noise_tnoise(q), TOL);
+  /* tnoise: twice noise's deviation about 0.5, clipped (POV-Ray's turbulence noise) */
+  CHECK_NEAR(pn_noise_tnoise(q) - 0.5, fmax(-0.5, fmin(0.5, 2.05 * (pn_noise_noise(q) - 0.5))), TOL);
   CHECK(pn_noise_turbulence(q, 6, 0.5, 2) > pn_noise_turbulence(q, 1, 0.5, 2));
   CHECK(pn_noise_turbulence(q, 6, 0.5, 2) < 2.0);
   pn_pattern noisy[] = {PN_PATTERN_BOZO, PN_PATTERN_SPOTTED, PN_PATTERN_BUMPS, PN_PATTERN_DENTS,
