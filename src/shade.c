@@ -577,7 +577,7 @@ static void check_pigment(const pn_pigment *pg, warned *w, int depth) {
   if (!pg || depth > 16 || !first_time(w, pg)) return;
   const pn_image_map *im = pg->image;
   if (pg->pattern == PN_PATTERN_IMAGE_MAP && im && im->map_type != 0 && im->map_type != 1 &&
-      im->map_type != 2)
+      im->map_type != 2 && im->map_type != 5)
     pn_diag_warning(pg->loc, "image_map map_type %d is not supported by penumbra: mapped as "
                              "planar (map_type 0)", im->map_type);
   if (pg->pattern == PN_PATTERN_IMAGE_MAP && im && im->interpolate != 0 && im->interpolate != 2)

@@ -123,17 +123,29 @@ static pn_color5 pixel(const pn_image *img, long x, long y) {
  * point is off a non-tiling (once) image. */
 static bool image_uv(const pn_image_map *im, pn_vec3 p, double *u, double *v) {
   switch (im->map_type) {
-  case 1: {   /* spherical: longitude about y, latitude from -y to +y */
+  case 1: {   /* spherical: longitude about y (u = 0 towards +x, 0.25 towards +z, as
+               * POV-Ray 3.7 maps it), latitude from -y to +y */
     double len = pn_v3_len(p);
     if (!(len > 0.0)) return false;
-    *u = atan2(p.x, p.z) / (2.0 * M_PI) + 0.5;
+    *u = atan2(p.z, p.x) / (2.0 * M_PI);
     *v = 0.5 + asin(fmax(-1.0, fmin(1.0, p.y / len))) / M_PI;
     return true;
   }
-  case 2:   /* cylindrical: about y, v = y */
-    *u = atan2(p.x, p.z) / (2.0 * M_PI) + 0.5;
+  case 2:   /* cylindrical: about y as the spherical map (all the way round, once or
+             * not), v = y */
+    *u = atan2(p.z, p.x) / (2.0 * M_PI);
+    *u -= floor(*u);
     *v = p.y;
     break;
+  case 5: {   /* torus of major radius 1 about y: u about y, v round the tube from its
+               * inner side, as POV-Ray 3.7 maps it (measured: mappr2) */
+    double r = sqrt(p.x * p.x + p.z * p.z) - 1.0;
+    *u = atan2(p.z, p.x) / (2.0 * M_PI);
+    *v = atan2(-p.y, -r) / (2.0 * M_PI);
+    *u -= floor(*u);
+    *v -= floor(*v);
+    return true;
+  }
   default:
     *u = p.x;
     *v = p.y;
