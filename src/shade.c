@@ -498,9 +498,11 @@ static pn_rgb shade_hit(const pn_render_scene *rs, const pn_ray *ray, const pn_h
 }
 
 /* Fading through an interior over a path of length dist (POV-Ray 3.7: the light left is
- * fade_color + (1 - fade_color) / (1 + (dist / fade_distance)^fade_power)). */
+ * fade_color + (1 - fade_color) / (1 + (dist / fade_distance)^fade_power)). fade_power 0
+ * halves what is seen through the object whatever the distance, as POV-Ray renders it
+ * (atten1), but does not fade shadows (light_through requires a positive power). */
 static pn_rgb fade(const pn_interior *in, pn_rgb col, double dist) {
-  if (!in || !(in->fade_distance > 0.0) || !(in->fade_power > 0.0)) return col;
+  if (!in || !(in->fade_distance > 0.0) || !(in->fade_power >= 0.0)) return col;
   double a = in->fade_power >= 1000.0 ? exp(-dist / in->fade_distance)
                                       : 1.0 / (1.0 + pow(dist / in->fade_distance, in->fade_power));
   pn_rgb fc = in->fade_color;
