@@ -221,7 +221,9 @@ static pn_rgb sky(const pn_render_scene *rs, pn_vec3 dir) {
   if (!sk || sk->n_pigments <= 0) return rs->background;
   pn_vec3 d = pn_v3_norm(pn_xform_inv_vector(&sk->xform, dir));
   pn_rgb col = pn_rgb_make(0, 0, 0), pass = rgb1(1.0);
-  for (int i = 0; i < sk->n_pigments && max3(pass) > 0.0; i++) {
+  /* the last pigment is on top, its filter tinting and its transmit passing the ones below
+   * (measured against POV-Ray 3.7 with flat layers) */
+  for (int i = sk->n_pigments - 1; i >= 0 && max3(pass) > 0.0; i--) {
     pn_color5 c = pn_pigment_eval(sk->pigments[i], d);
     pn_rgb rgb = pn_color5_rgb(&c);
     double opaque = fmax(0.0, 1.0 - c.c[3] - c.c[4]);
