@@ -201,7 +201,8 @@ static pn_rgb apply_fogs(const pn_scene *s, pn_rgb col, const pn_ray *ray, doubl
   pn_rgb pass = rgb1(1.0), add = rgb1(0.0);
   for (int i = 0; i < s->n_fogs; i++) {
     const pn_fog *fog = s->fogs[i];
-    double k = pn_shade_fog_factor(fog, ray->org, d, isinf(dist) && fog->type != 2 ? FOG_FAR : dist);
+    double far = isinf(dist) && fog->type != 2 ? FOG_FAR : dist;
+    double k = pn_shade_fog_factor(fog, ray->org, d, far);
     const double *fc = fog->color.c;
     if (k < fc[4]) k = fc[4];
     if (k >= 1.0) continue;

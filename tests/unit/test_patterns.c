@@ -124,7 +124,8 @@ static void test_noise(void) {
   pn_vec3 q = pn_v3(0.4, 1.3, -0.7);
   CHECK_NEAR(pn_noise_turbulence(q, 1, 0.5, 2), pn_noise_tnoise(q), TOL);
   /* tnoise: twice noise's deviation about 0.5, clipped (POV-Ray's turbulence noise) */
-  CHECK_NEAR(pn_noise_tnoise(q) - 0.5, fmax(-0.5, fmin(0.5, 2.05 * (pn_noise_noise(q) - 0.5))), TOL);
+  CHECK_NEAR(pn_noise_tnoise(q) - 0.5, fmax(-0.5, fmin(0.5, 2.05 * (pn_noise_noise(q) - 0.5))),
+             TOL);
   CHECK(pn_noise_turbulence(q, 6, 0.5, 2) > pn_noise_turbulence(q, 1, 0.5, 2));
   CHECK(pn_noise_turbulence(q, 6, 0.5, 2) < 2.0);
   pn_pattern noisy[] = {PN_PATTERN_BOZO, PN_PATTERN_SPOTTED, PN_PATTERN_BUMPS, PN_PATTERN_DENTS,
