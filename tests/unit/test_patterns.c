@@ -47,6 +47,12 @@ static void test_regular(void) {
   /* wood: distance from the z axis, triangle wave */
   CHECK_NEAR(eval(PN_PATTERN_WOOD, pn_v3(0.3, 0.4, 9)), 1.0, TOL);
   CHECK_NEAR(eval(PN_PATTERN_WOOD, pn_v3(0.6, 0.8, 9)), 0.0, 1e-12);
+  /* quilted and spiral1: values POV-Ray 3.7 renders (measured, 3 decimals) */
+  CHECK_NEAR(eval(PN_PATTERN_QUILTED, pn_v3(0.05, 0.05, 0)), 0.535, 2e-3);
+  CHECK_NEAR(eval(PN_PATTERN_QUILTED, pn_v3(0.45, 0.45, 0)), 0.203, 2e-3);
+  CHECK_NEAR(eval(PN_PATTERN_QUILTED, pn_v3(0.05, 0.05, 0.5)), 0.330, 2e-3);
+  CHECK_NEAR(eval(PN_PATTERN_SPIRAL1, pn_v3(0.125, 0.125, 0)), 0.896, 2e-3);
+  CHECK_NEAR(eval(PN_PATTERN_SPIRAL1, pn_v3(-0.375, -0.375, 0)), 0.811, 2e-3);
 }
 
 static void test_blocks(void) {
@@ -152,7 +158,26 @@ static pn_pigment solid(double r, double g, double b, double f, double t) {
   return p;
 }
 
+/* The colour of a pigment of pattern pat without a colour map at point p. */
+static pn_color5 default_color(pn_pattern pat, pn_vec3 p) {
+  pn_pigment pg;
+  memset(&pg, 0, sizeof pg);
+  pg.pattern = pat;
+  pn_pattern_mods_default(pat, &pg.mods);
+  return pn_pigment_eval(&pg, p);
+}
+
 static void test_maps(void) {
+  /* POV-Ray 3.7's default maps: radial cyan, yellow, magenta; wood's two browns */
+  pn_color5 dc = default_color(PN_PATTERN_RADIAL, pn_v3(-1, 0, 0));   /* value 0.5 */
+  CHECK_NEAR(dc.c[0], 1, TOL);
+  CHECK_NEAR(dc.c[1], 0.5, 1e-9);
+  CHECK_NEAR(dc.c[2], 0.5, 1e-9);
+  dc = default_color(PN_PATTERN_WOOD, pn_v3(0.1, 0, 0));   /* value 0.2 */
+  CHECK_NEAR(dc.c[0], 0.666, TOL);
+  dc = default_color(PN_PATTERN_GRADIENT, pn_v3(0.3, 0, 0));
+  CHECK_NEAR(dc.c[1], 0.3, 1e-12);
+
   pn_map_entry e[3];
   memset(e, 0, sizeof e);
   e[0].value = 0.2; e[0].color.c[0] = 1;
