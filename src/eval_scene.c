@@ -319,7 +319,11 @@ static void light_word(pn_eval *ev, pn_cursor *c, const pn_item *it, pn_light *l
   case PN_KW_FADE_POWER: l->fade_power = pn_cursor_float(c, "the fade power"); break;
   case PN_KW_SHADOWLESS: l->shadowless = pn_cursor_optional_bool(c); break;
   case PN_KW_MEDIA_INTERACTION: l->no_media_interaction = !pn_cursor_optional_bool(c); break;
-  case PN_KW_MEDIA_ATTENUATION: pn_cursor_optional_bool(c); break;  /* no media in penumbra */
+  case PN_KW_MEDIA_ATTENUATION:
+    if (pn_cursor_optional_bool(c))
+      pn_diag_warning(it->loc, "media_attenuation is not rendered by penumbra (its light is not "
+                      "dimmed by fog or media)");
+    break;
   default:
     if (pn_keyword_class(it->kw) == PN_KWC_UNSUPPORTED) pn_eval_unexpected(ev, it, "a light_source");
     pn_eval_fail(ev, it->loc, "'%s' in a light_source is not supported by penumbra", pn_keyword_name(it->kw));
