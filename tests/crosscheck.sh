@@ -5,13 +5,7 @@
 # crosscheck target states: PSNR >= 12 dB, 160x120, no anti-aliasing. Skipped (77) when povray
 # is not installed.
 . "$top_srcdir/tests/lib.sh"
-if [ -z "${POVRAY:-}" ] || ! command -v "$POVRAY" >/dev/null 2>&1; then
-  POVRAY=$(command -v povray || true)
-fi
-if [ -z "$POVRAY" ]; then
-  echo "POV-Ray is not installed (Debian package povray): noise crosscheck skipped"
-  exit 77
-fi
+require_povray "noise crosscheck"
 cd "$scratch"
 threshold=12
 for name in shade_noise shade_normals; do

@@ -79,9 +79,7 @@ furnace "glossy mirror (blur_reflect 0.8)" "rgb 0" "reflection 1 blur_reflect 0.
 furnace "glossy glass plate (blur_refract 0.2)" "rgbf <1, 1, 1, 1>" "blur_refract 0.2"
 
 # motion blur against POV-Ray's frames
-if [ -z "${POVRAY:-}" ] || ! command -v "$POVRAY" >/dev/null 2>&1; then
-  POVRAY=$(command -v povray || true)
-fi
+find_povray
 if [ -n "$POVRAY" ]; then
   threshold=35
   S="$top_srcdir/scenes/drt_motion.pov"

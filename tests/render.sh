@@ -3,13 +3,7 @@
 # both without anti-aliasing, at 160x120. Metric: PSNR of the 8-bit sRGB images; a scene
 # passes at PSNR >= 35 dB. Skipped (77) when povray is not installed.
 . "$top_srcdir/tests/lib.sh"
-if [ -z "${POVRAY:-}" ] || ! command -v "$POVRAY" >/dev/null 2>&1; then
-  POVRAY=$(command -v povray || true)
-fi
-if [ -z "$POVRAY" ]; then
-  echo "POV-Ray is not installed (Debian package povray): render comparison skipped"
-  exit 77
-fi
+require_povray "render comparison"
 cd "$scratch"
 threshold=35
 for scene in "$top_srcdir"/tests/scenes/*.pov "$top_srcdir/scenes/demo.pov"; do
