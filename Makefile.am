@@ -22,7 +22,8 @@ FRONT = \
 	src/include.c src/include.h
 
 # --- scene entities
-CORE = src/vec.h src/xform.c src/xform.h src/color.h src/scene.c src/scene.h src/scene_dump.c
+CORE = src/vec.h src/xform.c src/xform.h src/color.h src/scene.c src/scene.h src/scene_dump.c \
+	src/mem.c src/mem.h
 
 # --- geometry and acceleration (issue 4): shapes, CSG, BVH, ray queries
 GEOM = \

@@ -13,6 +13,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include "bvh.h"
+#include "mem.h"
 #if defined(__linux__)
 #include <sys/mman.h>
 #include <unistd.h>
@@ -43,18 +44,6 @@ static inline float maxf(float a, float b) { return a > b ? a : b; }
 
 /* ---- building */
 
-/* Fault pages in now, all at once (MADV_POPULATE_WRITE): one call instead of a fault per page,
- * which costs more than the build itself under a hypervisor. Advice only: failure is harmless. */
-static void populate(void *p, size_t bytes) {
-#if defined(__linux__) && defined(MADV_POPULATE_WRITE)
-  uintptr_t page = (uintptr_t)sysconf(_SC_PAGESIZE);
-  uintptr_t a = ((uintptr_t)p + page - 1) & ~(page - 1), e = ((uintptr_t)p + bytes) & ~(page - 1);
-  if (e > a) madvise((void *)a, e - a, MADV_POPULATE_WRITE);
-#else
-  (void)p; (void)bytes;
-#endif
-}
-
 /* Memory for the big arrays, 64-byte aligned; fill: its pages faulted in at once (populate).
  * Above a few MB: in 2 MB-aligned blocks marked for transparent huge pages, since first-touch
  * page faults (one per 4 KB, slow under a hypervisor) otherwise dominate the build of a large
@@ -71,7 +60,7 @@ static void *alloc64(size_t bytes, bool fill) {
   } else
 #endif
     p = aligned_alloc(64, bytes ? bytes : 64);
-  if (p && fill && bytes >= ((size_t)1 << 18)) populate(p, bytes);
+  if (p && fill && bytes >= ((size_t)1 << 18)) pn_mem_populate(p, bytes);   /* a fault per page costs more than the build */
   return p;
 }
 
@@ -332,7 +321,7 @@ static uint32_t new_node(builder *bd, pn_bvh *out) {
     size_t chunk = (size_t)1 << 21, cap = bd->node_cap * sizeof(pn_bvh_node);
     size_t to = (end + chunk - 1) / chunk * chunk;   /* whole huge pages */
     if (to > cap) to = cap;
-    populate((char *)out->nodes + bd->node_ready, to - bd->node_ready);
+    pn_mem_populate((char *)out->nodes + bd->node_ready, to - bd->node_ready);
     bd->node_ready = to;
   }
   return (uint32_t)me;
@@ -464,7 +453,7 @@ static bool append(builder *bd, pn_bvh *out, uint32_t me, int k, job *j) {
     if (!grow_nodes(bd, out)) return false;
   size_t base = out->n_nodes, end = (base + j->out.n_nodes) * sizeof(pn_bvh_node);
   if (end > bd->node_ready) {
-    populate((char *)out->nodes + bd->node_ready, end - bd->node_ready);
+    pn_mem_populate((char *)out->nodes + bd->node_ready, end - bd->node_ready);
     bd->node_ready = end;
   }
   pn_bvh_node *dst = out->nodes + base;

@@ -86,10 +86,14 @@ static void remove_paths(const paths *p) {
   rmdir(p->dir);
 }
 
+/* The argument strings of one command line (on the heap: 260 KB; as thread-local storage
+ * they were cleared at every thread any program of the library started). */
+typedef char arg_buf[MAX_ARGS][PATH_LEN + 16];
+
 /* The two renders; 0, or 3 with a message. */
-static int render_both(const char *scene, int w, int h, const char *const *inc, int n_inc,
-                       const char *exe, const paths *p, double *t_pn, double *t_pov) {
-  static _Thread_local char buf[MAX_ARGS][PATH_LEN + 16];
+static int render_both_in(arg_buf buf, const char *scene, int w, int h, const char *const *inc,
+                          int n_inc, const char *exe, const paths *p, double *t_pn,
+                          double *t_pov) {
   char *av[MAX_ARGS + 1];
   int n = 0;
   if (n_inc > MAX_ARGS - 12) n_inc = MAX_ARGS - 12;
@@ -132,6 +136,18 @@ static int render_both(const char *scene, int w, int h, const char *const *inc, 
     return 3;
   }
   return 0;
+}
+
+static int render_both(const char *scene, int w, int h, const char *const *inc, int n_inc,
+                       const char *exe, const paths *p, double *t_pn, double *t_pov) {
+  char (*buf)[PATH_LEN + 16] = malloc(sizeof(arg_buf));
+  if (!buf) {
+    fputs("penumbra: crosscheck: out of memory\n", stderr);
+    return 3;
+  }
+  int rc = render_both_in(buf, scene, w, h, inc, n_inc, exe, p, t_pn, t_pov);
+  free(buf);
+  return rc;
 }
 
 int pn_crosscheck(const char *scene, int width, int height, const char *const *include_paths,

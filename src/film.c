@@ -2,6 +2,7 @@
 #include <math.h>
 #include <stdlib.h>
 #include "film.h"
+#include "mem.h"
 
 #define FIX_ONE 16777216.0        /* 2^24 */
 #define FIX_MAX 4.0e18            /* saturate instead of overflowing int64 */
@@ -10,7 +11,7 @@ int pn_film_init(pn_film *film, int width, int height, const pn_filter *filter) 
   film->width = width;
   film->height = height;
   film->filter = *filter;
-  film->acc = calloc((size_t)width * (size_t)height * 4, sizeof *film->acc);
+  film->acc = pn_mem_calloc((size_t)width * (size_t)height * 4, sizeof *film->acc);
   if (!film->acc) return -1;
   for (size_t i = 0; i < (size_t)width * (size_t)height * 4; i++) atomic_init(&film->acc[i], 0);
   return 0;

@@ -3,6 +3,7 @@
 #define _POSIX_C_SOURCE 200809L
 
 #include "image.h"
+#include "mem.h"
 
 #include <errno.h>
 #include <fcntl.h>
@@ -25,7 +26,7 @@ pn_image *pn_image_new(int width, int height) {
   if (!img) return NULL;
   img->width = width;
   img->height = height;
-  img->rgba = calloc(n ? n * 4 : 1, sizeof(float));
+  img->rgba = pn_mem_calloc(n ? n * 4 : 1, sizeof(float));
   if (!img->rgba) {
     free(img);
     return NULL;

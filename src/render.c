@@ -15,6 +15,7 @@
 #include "film.h"
 #include "filter.h"
 #include "light_sample.h"
+#include "mem.h"
 #include "motion.h"
 #include "progress.h"
 #include "render.h"
@@ -653,7 +654,7 @@ static int run(const pn_render_scene *rs, const pn_sampler *smp, const pn_render
   jb.track = jb.adaptive || o->var_layer;
   size_t pixels = (size_t)out->width * (size_t)out->height;
   if (o->progressive || o->spp_layer || o->var_layer || jb.adaptive)
-    jb.acc = calloc(pixels, sizeof *jb.acc);
+    jb.acc = pn_mem_calloc(pixels, sizeof *jb.acc);
   if (jb.adaptive) jb.flags = malloc(pixels);
   if (jb.flags) memset(jb.flags, ACTIVE, pixels);
   pn_filter filter;
