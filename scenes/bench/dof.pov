@@ -2,6 +2,7 @@
 // Q = 4…256 with confidence 0.999 and variance 0 (every sample taken).
 // crosscheck: Declare=Effects=0
 #version 3.7;
+#declare PlainFloor = 1;
 #include "common.inc"
 camera { location <0, 2, -8> look_at <0, 0.8, 0>
   #if (Effects) aperture 0.6 focal_point <0, 1, 0> blur_samples Q confidence 0.999 variance 0 #end }

@@ -3,6 +3,7 @@
 // jittered Q×Q light covers its axes plus half a cell on each side, so the axes are scaled
 // by (Q-1)/Q: every Q lights the same 4×4 square (the reference's, Q = 4: axes of 3).
 #version 3.7;
+#declare PlainFloor = 1;
 #include "common.inc"
 camera { location <0, 3, -8> look_at <0, 0.8, 0> }
 light_source { <2, 6, -2> color rgb 1
