@@ -5,8 +5,9 @@
 
 static void box_corners(const pn_object *obj, double lo[3], double hi[3]) {
   for (int a = 0; a < 3; a++) {
-    lo[a] = fmin(obj->p[a], obj->p[a + 3]);
-    hi[a] = fmax(obj->p[a], obj->p[a + 3]);
+    double p = obj->p[a], q = obj->p[a + 3];   /* (fmin/fmax are library calls) */
+    lo[a] = p < q ? p : q;
+    hi[a] = p < q ? q : p;
   }
 }
 
