@@ -44,7 +44,7 @@ static inline float maxf(float a, float b) { return a > b ? a : b; }
 
 /* ---- building */
 
-/* Memory for the big arrays, 64-byte aligned; fill: its pages faulted in at once (populate).
+/* Memory for the big arrays, 64-byte aligned; fill: its pages faulted in at once (mem.h).
  * Above a few MB: in 2 MB-aligned blocks marked for transparent huge pages, since first-touch
  * page faults (one per 4 KB, slow under a hypervisor) otherwise dominate the build of a large
  * mesh. */
@@ -60,7 +60,7 @@ static void *alloc64(size_t bytes, bool fill) {
   } else
 #endif
     p = aligned_alloc(64, bytes ? bytes : 64);
-  if (p && fill && bytes >= ((size_t)1 << 18)) pn_mem_populate(p, bytes);   /* a fault per page costs more than the build */
+  if (p && fill && bytes >= ((size_t)1 << 18)) pn_mem_populate(p, bytes);
   return p;
 }
 

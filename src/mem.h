@@ -1,6 +1,7 @@
 /* mem.h — large zeroed arrays with their pages faulted in at once. Under a hypervisor a
- * first-touch page fault (one per 4 KB) costs microseconds: a render's per-pixel arrays of a
- * 160x120 image took 5 ms of faults in the first pass, more than the pass's samples. */
+ * first-touch page fault (one per 4 KB) costs microseconds, more than building a BVH node or
+ * shading a pixel: with the render's per-pixel arrays populated (and crosscheck.c's buffer
+ * out of thread-local storage) the first 1-spp pass at 160x120 went from 7.8 to 6.3 ms. */
 #ifndef PN_MEM_H
 #define PN_MEM_H
 #include <stddef.h>
