@@ -114,19 +114,22 @@ static int measure(int argc, char **argv, double spp_a, double spp_ref) {
   return rc;
 }
 
-static int to_png(const char *in, const char *out) {
+/* Write img to out with w, then free it; 0, or 3 with a message. */
+static int save(pn_image *img, const char *out, pn_write_opts w) {
   char err[1024];
-  pn_image *img = load(in);
-  if (!img) return 3;
-  pn_write_opts w = {PN_FORMAT_PNG, 8, false, 0.0, false};
   int rc = pn_image_write(img, out, &w, err, sizeof err);
   if (rc != 0) fprintf(stderr, "drt-tool: %s\n", err);
   pn_image_free(img);
   return rc ? 3 : 0;
 }
 
+static int to_png(const char *in, const char *out) {
+  pn_image *img = load(in);
+  if (!img) return 3;
+  return save(img, out, (pn_write_opts){PN_FORMAT_PNG, 8, false, 0.0, false});
+}
+
 static int mean(int n, char **files, const char *out) {
-  char err[1024];
   pn_image *acc = NULL;
   for (int i = 0; i < n; i++) {
     pn_image *img = load(files[i]);
@@ -141,11 +144,7 @@ static int mean(int n, char **files, const char *out) {
     pn_image_free(img);
   }
   if (!acc) return 1;
-  pn_write_opts w = {PN_FORMAT_EXR, 8, true, 0.0, false};
-  int rc = pn_image_write(acc, out, &w, err, sizeof err);
-  if (rc != 0) fprintf(stderr, "drt-tool: %s\n", err);
-  pn_image_free(acc);
-  return rc ? 3 : 0;
+  return save(acc, out, (pn_write_opts){PN_FORMAT_EXR, 8, true, 0.0, false});
 }
 
 static int error(const char *ref_path, const char *img_path) {
