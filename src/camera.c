@@ -88,5 +88,5 @@ double pn_camera_shutter(const pn_camera *cam, double u) {
 double pn_camera_sample_time(const pn_camera *cam, const pn_sampler *smp, uint32_t px,
                              uint32_t py, uint32_t sample) {
   if (!smp) return 0.0;
-  return pn_camera_shutter(cam, pn_sampler_get(smp, px, py, sample, PN_DIM_TIME));
+  return pn_camera_shutter(cam, pn_sampler_get(smp, px, py, sample, smp->layout.time));
 }

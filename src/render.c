@@ -75,10 +75,33 @@ typedef struct worker {
 #define EFFECT_SAMPLES 16     /* samples for an effect that names no count of its own */
 #define DEFAULT_MIN_SPP 4
 
-static bool finish_blurs(const pn_texture *t) {
-  for (; t; t = t->layer)
-    if (t->finish && (t->finish->blur_reflect > 0.0 || t->finish->blur_refract > 0.0)) return true;
-  return false;
+/* The glossy finishes of a texture, its layers and the textures of its texture_map: bit 0
+ * blur_reflect, bit 1 blur_refract. */
+static unsigned texture_gloss(const pn_texture *t, int depth) {
+  unsigned g = 0;
+  for (; t && depth < 64; t = t->layer) {
+    if (t->finish && t->finish->blur_reflect > 0.0) g |= 1u;
+    if (t->finish && t->finish->blur_refract > 0.0) g |= 2u;
+    const pn_map *m = !t->map ? NULL : t->map->color_map ? t->map->color_map : t->map->pigment_map;
+    for (int i = 0; m && i < m->n; i++) g |= texture_gloss(m->entries[i].texture, depth + 1);
+  }
+  return g;
+}
+
+/* The glossy finishes of an object's texture and its mesh's texture list. */
+static unsigned own_gloss(const pn_object *o) {
+  unsigned g = texture_gloss(o->texture, 0);
+  for (size_t k = 0; o->mesh && k < o->mesh->n_textures; k++)
+    g |= texture_gloss(o->mesh->textures[k], 0);
+  return g;
+}
+
+/* The glossy finishes of objects and their children. */
+static unsigned object_gloss(pn_object *const *objs, size_t n, int depth) {
+  unsigned g = 0;
+  for (size_t i = 0; i < n && depth < 64; i++)
+    g |= own_gloss(objs[i]) | object_gloss(objs[i]->children, (size_t)objs[i]->n_children, depth + 1);
+  return g;
 }
 
 /* Samples the objects' effects need: motion, glossy finishes (0: none). */
@@ -86,7 +109,7 @@ static uint32_t object_effects(pn_object *const *objs, size_t n, int depth) {
   uint32_t need = 0;
   for (size_t i = 0; i < n && depth < 64; i++) {
     const pn_object *o = objs[i];
-    if (!pn_motion_is_static(o->motion) || finish_blurs(o->texture)) need = EFFECT_SAMPLES;
+    if (!pn_motion_is_static(o->motion) || own_gloss(o) != 0) need = EFFECT_SAMPLES;
     if (o->light && pn_light_is_area(o->light)) {
       uint32_t k = (uint32_t)(o->light->size1 > 0 ? o->light->size1 : 1) *
                    (uint32_t)(o->light->size2 > 0 ? o->light->size2 : 1);
@@ -113,6 +136,16 @@ static bool scene_moves(const pn_scene *sc) {
   for (size_t i = 0; i < sc->n_lights; i++)
     if (!pn_motion_is_static(sc->lights[i]->motion)) return true;
   return objects_move(sc->objects, sc->n_objects, 0);
+}
+
+/* The sampler's dimensions for the effects this scene uses, and none for the rest: no time
+ * where nothing moves, no lens without focal blur, no pair for a point light. */
+static pn_sampler_layout scene_layout(const pn_scene *sc) {
+  uint32_t n_area = 0;
+  for (size_t i = 0; i < sc->n_lights; i++) n_area += pn_light_is_area(sc->lights[i]);
+  unsigned g = object_gloss(sc->objects, sc->n_objects, 0);
+  return pn_sampler_layout_make(sc->camera.aperture > 0.0, scene_moves(sc), n_area, g & 1u,
+                                (g & 2u) != 0);
 }
 
 /* Samples the scene's effects need (0: no distributed effect), and in *min_blur the minimum
@@ -301,8 +334,8 @@ static pn_rgb camera_sample(job *jb, pn_shade_ctx *ctx, int x, int y, uint32_t s
   double time = pn_camera_sample_time(&jb->rs->scene->camera, smp, px, py, s);
   pn_ray ray;
   if (jb->cam.lens_radius > 0.0)
-    ray = pn_camera_ray_lens(&jb->cam, *sx, *sy, pn_sampler_get(smp, px, py, s, PN_DIM_LENS_U),
-                             pn_sampler_get(smp, px, py, s, PN_DIM_LENS_V), time);
+    ray = pn_camera_ray_lens(&jb->cam, *sx, *sy, pn_sampler_get(smp, px, py, s, smp->layout.lens),
+                             pn_sampler_get(smp, px, py, s, smp->layout.lens + 1), time);
   else
     ray = pn_camera_ray(&jb->cam, *sx, *sy, time);
   return pn_shade_ray(jb->rs, &ray, ctx);
@@ -608,6 +641,7 @@ static int run_passes(job *jb, worker *w, int n, const pn_render_opts *o, pn_pro
     double pass_start = pn_progress_now();
     if (restart && i > 0) {
       if (!(own = pn_sampler_new(jb->plan.sampler, end, o->seed))) return PN_RENDER_ENOMEM;
+      own->layout = base->layout;
       jb->sampler = own;
       job_clear(jb);
     }
@@ -718,7 +752,8 @@ int pn_render(const pn_scene *scene, const pn_render_opts *opts, pn_image *out,
   pn_sampler *smp = pn_sampler_new(plan.sampler, plan.max_spp, opts->seed);
   if (!smp) return PN_RENDER_ESAMPLER;   /* (or no memory for a few bytes) */
   if (smp->spp < plan.max_spp) plan.min_spp = plan.max_spp = smp->spp;
-  smp->timeless = !scene_moves(scene);   /* no time dimension where nothing moves */
+  smp->layout = scene_layout(scene);
+
   pn_render_scene rs;
   if (pn_render_scene_init(&rs, scene) != 0) {
     pn_sampler_free(smp);

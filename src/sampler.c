@@ -239,7 +239,7 @@ pn_sampler *pn_sampler_new(const char *name, uint32_t spp, uint32_t seed) {
     s->ops = kinds[i];
     s->spp = kinds[i] == &center_ops || spp == 0 ? 1 : spp;
     s->seed = seed;
-    s->timeless = false;
+    s->layout = pn_sampler_layout_make(true, true, 0, true, true);
     s->grid = 1;
     while (s->grid * s->grid < s->spp && s->grid < 65535) s->grid++;
     return s;
@@ -248,3 +248,22 @@ pn_sampler *pn_sampler_new(const char *name, uint32_t spp, uint32_t seed) {
 }
 
 void pn_sampler_free(pn_sampler *s) { free(s); }
+
+pn_sampler_layout pn_sampler_layout_make(bool lens, bool time, uint32_t n_area, bool reflect,
+                                         bool refract) {
+  pn_sampler_layout l;
+  uint32_t next = PN_DIM_FIRST_FREE;
+  l.lens = lens ? next : PN_DIM_NONE;
+  next += lens ? 2u : 0u;
+  l.time = time ? next : PN_DIM_NONE;
+  next += time ? 2u : 0u;
+  l.bounce = next;
+  l.n_area = n_area;
+  uint32_t off = 2u * n_area;
+  l.reflect = reflect ? off : PN_DIM_NONE;
+  off += reflect ? 2u : 0u;
+  l.refract = refract ? off : PN_DIM_NONE;
+  off += refract ? 2u : 0u;
+  l.stride = off;
+  return l;
+}

@@ -10,17 +10,36 @@
 #include <stdbool.h>
 #include <stdint.h>
 
-/* Dimension numbers. Dimensions 0 and 1 are the offset inside the pixel; later effects take
- * the next free ones in a fixed order. */
+/* Dimension numbers. Dimensions 0 and 1 are the offset inside the pixel; the effects a scene
+ * uses take the next ones, in pairs, as its layout (pn_sampler_layout) gives them. */
 enum pn_sampler_dim {
   PN_DIM_PIXEL_X = 0,   /* film x offset inside the pixel, 0..1 */
   PN_DIM_PIXEL_Y = 1,   /* film y offset inside the pixel, 0..1 (down) */
-  PN_DIM_LENS_U = 2,    /* depth of field: lens position */
-  PN_DIM_LENS_V = 3,
-  PN_DIM_TIME = 4,      /* motion blur: time in the shutter interval */
-  PN_DIM_FREE = 5,      /* unused */
-  PN_DIM_BOUNCE = 6     /* first per-bounce dimension: see pn_sampler_dim_* below */
+  PN_DIM_FIRST_FREE = 2 /* the first dimension the layout hands out */
 };
+
+/* A use the scene does not have: no dimension (its value is the middle, 0.5). */
+#define PN_DIM_NONE UINT32_MAX
+
+/* Which dimensions each effect takes. Only what the scene uses gets a dimension, in this
+ * order: the lens pair, the time (a pair whose second value is unused, so that every pair
+ * starts at an even dimension: the stratified sampler's grids and the Sobol' padding go by
+ * pairs), then per ray depth one pair per area light, the gloss of reflection, the gloss of
+ * refraction. So the effects of a scene take the first Sobol' dimensions, whose projections
+ * with the pixel pair are the best stratified, and more bounces fit in the joint point. */
+typedef struct pn_sampler_layout {
+  uint32_t lens;        /* the lens pair's first dimension, or PN_DIM_NONE (no focal blur) */
+  uint32_t time;        /* the time's dimension, or PN_DIM_NONE (nothing moves) */
+  uint32_t bounce;      /* the first dimension of depth 1 (hits of camera rays) */
+  uint32_t stride;      /* dimensions per depth: 2 per area light, 2 per gloss kind used */
+  uint32_t n_area;      /* area lights, which take the first pairs of a depth in light order */
+  uint32_t reflect;     /* offset of the reflection gloss pair in a depth, or PN_DIM_NONE */
+  uint32_t refract;     /* offset of the refraction gloss pair in a depth, or PN_DIM_NONE */
+} pn_sampler_layout;
+
+/* The layout of a scene that uses the effects named (n_area: its area lights). */
+pn_sampler_layout pn_sampler_layout_make(bool lens, bool time, uint32_t n_area, bool reflect,
+                                         bool refract);
 
 typedef struct pn_sampler pn_sampler;
 
@@ -36,7 +55,8 @@ struct pn_sampler {
   uint32_t spp;                /* samples per pixel */
   uint32_t seed;               /* decorrelates whole images */
   uint32_t grid;               /* stratified: cells per axis of a pair's grid, ceil(sqrt(spp)) */
-  bool timeless;               /* nothing in the scene moves: PN_DIM_TIME is 0.5, not sampled */
+  pn_sampler_layout layout;    /* the dimensions of the effects (pn_sampler_new: every effect,
+                                  no area light; the renderer sets the scene's) */
 };
 
 /* A sampler by name. spp 0 counts as 1. NULL for an unknown name or no memory.
@@ -63,7 +83,7 @@ void pn_sampler_free(pn_sampler *s);
 
 static inline double pn_sampler_get(const pn_sampler *s, uint32_t px, uint32_t py,
                                     uint32_t sample, uint32_t dim) {
-  return s->timeless && dim == PN_DIM_TIME ? 0.5 : s->ops->get(s, px, py, sample, dim);
+  return dim == PN_DIM_NONE ? 0.5 : s->ops->get(s, px, py, sample, dim);
 }
 
 /* The name of a sampler kind is valid (for option checking). */
@@ -75,20 +95,21 @@ static inline double pn_sampler_get_or_mid(const pn_sampler *s, uint32_t px, uin
   return s ? pn_sampler_get(s, px, py, sample, dim) : 0.5;
 }
 
-/* Per-bounce dimensions: at ray depth d (1 = hits of camera rays) with n lights in the scene,
- * light i takes the pair base + 2i, the gloss of reflection base + 2n and of refraction
- * base + 2n + 2, with base = PN_DIM_BOUNCE + (d - 1)·(2n + 4). Each use is one Sobol' pair. */
-static inline uint32_t pn_sampler_dim_base(int depth, uint32_t n_lights) {
-  return PN_DIM_BOUNCE + (uint32_t)(depth > 1 ? depth - 1 : 0) * (2u * n_lights + 4u);
+/* Per-depth dimensions (depth 1: hits of camera rays), from the sampler's layout: the pair
+ * of the area light that is the i-th area light of the scene, and the gloss pairs. Each is one
+ * Sobol' pair; PN_DIM_NONE for a use the layout has not (or without a sampler). */
+static inline uint32_t pn_sampler_dim_at(const pn_sampler *s, int depth, uint32_t off) {
+  if (!s || off == PN_DIM_NONE) return PN_DIM_NONE;
+  return s->layout.bounce + (uint32_t)(depth > 1 ? depth - 1 : 0) * s->layout.stride + off;
 }
-static inline uint32_t pn_sampler_dim_light(int depth, uint32_t n_lights, uint32_t i) {
-  return pn_sampler_dim_base(depth, n_lights) + 2u * i;
+static inline uint32_t pn_sampler_dim_light(const pn_sampler *s, int depth, uint32_t i) {
+  return s && i < s->layout.n_area ? pn_sampler_dim_at(s, depth, 2u * i) : PN_DIM_NONE;
 }
-static inline uint32_t pn_sampler_dim_reflect(int depth, uint32_t n_lights) {
-  return pn_sampler_dim_base(depth, n_lights) + 2u * n_lights;
+static inline uint32_t pn_sampler_dim_reflect(const pn_sampler *s, int depth) {
+  return s ? pn_sampler_dim_at(s, depth, s->layout.reflect) : PN_DIM_NONE;
 }
-static inline uint32_t pn_sampler_dim_refract(int depth, uint32_t n_lights) {
-  return pn_sampler_dim_base(depth, n_lights) + 2u * n_lights + 2u;
+static inline uint32_t pn_sampler_dim_refract(const pn_sampler *s, int depth) {
+  return s ? pn_sampler_dim_at(s, depth, s->layout.refract) : PN_DIM_NONE;
 }
 
 /* Dimensions the Sobol' sampler draws from one joint Sobol' point (see pn_sampler_new). */

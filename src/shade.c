@@ -254,9 +254,12 @@ static double drt_time(const pn_render_scene *rs, const pn_shade_ctx *ctx) {
   return pn_camera_sample_time(&rs->scene->camera, ctx->sampler, ctx->px, ctx->py, ctx->sample);
 }
 
-/* The value of dimension dim for the camera sample being shaded. */
-static double drt_get(const pn_shade_ctx *ctx, uint32_t dim) {
-  return pn_sampler_get_or_mid(ctx->sampler, ctx->px, ctx->py, ctx->sample, dim);
+/* The values of the pair of dimensions from dim for the camera sample being shaded (the
+ * middle, 0.5, for PN_DIM_NONE or without a sampler). */
+static void drt_pair(const pn_shade_ctx *ctx, uint32_t dim, double *u, double *v) {
+  bool none = dim == PN_DIM_NONE;
+  *u = pn_sampler_get_or_mid(ctx->sampler, ctx->px, ctx->py, ctx->sample, dim);
+  *v = pn_sampler_get_or_mid(ctx->sampler, ctx->px, ctx->py, ctx->sample, none ? dim : dim + 1);
 }
 
 static pn_rgb fade(const pn_interior *in, pn_rgb col, double dist);
@@ -327,13 +330,15 @@ static pn_rgb local_light(const pn_render_scene *rs, const surface *s, const pn_
   const pn_scene *sc = rs->scene;
   pn_rgb amb = pn_rgb_add(pn_rgb_mul(f->ambient, sc->globals.ambient_light), f->emission);
   pn_rgb col = pn_rgb_scale(pn_rgb_mul(pig, amb), att);
+  uint32_t n_area = 0;   /* area lights before light i: each takes a pair of dimensions */
   for (size_t i = 0; i < sc->n_lights; i++) {
-    /* DRT: the light at this sample's time, and the point of an area light it samples */
-    uint32_t ld = pn_sampler_dim_light(depth, (uint32_t)sc->n_lights, (uint32_t)i);
-    bool area = pn_light_is_area(sc->lights[i]);   /* a point light takes no light sample */
+    /* DRT: the light at this sample's time, and the point of an area light it samples (a
+     * point light takes no light sample) */
+    double u = 0.5, v = 0.5;
+    if (pn_light_is_area(sc->lights[i]))
+      drt_pair(ctx, pn_sampler_dim_light(ctx->sampler, depth, n_area++), &u, &v);
     pn_light_at la;
-    const pn_light *L = pn_light_sample(sc->lights[i], s->p, area ? drt_get(ctx, ld) : 0.5,
-                                        area ? drt_get(ctx, ld + 1) : 0.5, drt_time(rs, ctx), &la);
+    const pn_light *L = pn_light_sample(sc->lights[i], s->p, u, v, drt_time(rs, ctx), &la);
     pn_vec3 l;
     double dist;
     double k = pn_shade_light_factor(L, s->p, &l, &dist);
@@ -380,8 +385,9 @@ static pn_rgb reflect_ray(const pn_render_scene *rs, const surface *s, pn_vec3 n
   /* a perturbed normal may send the ray into the surface: keep it on the viewer's side */
   if (pn_v3_dot(dir, s->n) < 0.0) dir = pn_v3_norm(pn_v3_madd(dir, s->n, -2.0 * pn_v3_dot(dir, s->n)));
   if (blur > 0.0) {   /* DRT: glossy reflection (gloss.h) */
-    uint32_t gd = pn_sampler_dim_reflect(st.depth, (uint32_t)rs->scene->n_lights);
-    dir = pn_gloss_dir(dir, s->n, blur, drt_get(ctx, gd), drt_get(ctx, gd + 1));
+    double u, v;
+    drt_pair(ctx, pn_sampler_dim_reflect(ctx->sampler, st.depth), &u, &v);
+    dir = pn_gloss_dir(dir, s->n, blur, u, v);
   }
   ctx->stats.reflected_rays++;
   return spawn(rs, s, dir, r, ctx);
@@ -409,8 +415,9 @@ static pn_rgb transmit_ray(const pn_render_scene *rs, const surface *s, pn_vec3 
     return pn_rgb_mul(trans, spawn(rs, s, rd, r, ctx));
   }
   if (blur > 0.0) {   /* DRT: glossy translucency (gloss.h) */
-    uint32_t gd = pn_sampler_dim_refract(st.depth, (uint32_t)rs->scene->n_lights);
-    dir = pn_gloss_dir(dir, pn_v3_neg(s->n), blur, drt_get(ctx, gd), drt_get(ctx, gd + 1));
+    double u, v;
+    drt_pair(ctx, pn_sampler_dim_refract(ctx->sampler, st.depth), &u, &v);
+    dir = pn_gloss_dir(dir, pn_v3_neg(s->n), blur, u, v);
   }
   ctx->stats.refracted_rays++;
   return pn_rgb_mul(trans, spawn(rs, s, dir, r, ctx));

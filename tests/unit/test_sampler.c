@@ -118,8 +118,52 @@ static void test_distribution(void) {
   pn_sampler_free(s);
 }
 
+/* Every layout: the dimensions of the uses it has, at depths 1..6, are distinct pairs that
+ * start at an even dimension above the pixel pair and leave no gap; the uses it has not get
+ * none. */
+static void test_layout(void) {
+  int bad = 0, layouts = 0;
+  for (unsigned m = 0; m < 16; m++)
+    for (uint32_t n_area = 0; n_area <= 3; n_area++) {
+      bool lens = m & 1, time = m & 2, refl = m & 4, refr = m & 8;
+      pn_sampler *s = pn_sampler_new("sobol", 4, 0);
+      s->layout = pn_sampler_layout_make(lens, time, n_area, refl, refr);
+      uint32_t dims[64];
+      int n = 0;
+      if (lens) dims[n++] = s->layout.lens;
+      if (time) dims[n++] = s->layout.time;
+      bad += lens != (s->layout.lens != PN_DIM_NONE) || time != (s->layout.time != PN_DIM_NONE);
+      for (int d = 1; d <= 6; d++) {
+        for (uint32_t i = 0; i < n_area; i++) dims[n++] = pn_sampler_dim_light(s, d, i);
+        bad += pn_sampler_dim_light(s, d, n_area) != PN_DIM_NONE;
+        uint32_t r = pn_sampler_dim_reflect(s, d), t = pn_sampler_dim_refract(s, d);
+        bad += refl != (r != PN_DIM_NONE) || refr != (t != PN_DIM_NONE);
+        if (refl) dims[n++] = r;
+        if (refr) dims[n++] = t;
+      }
+      uint32_t top = PN_DIM_FIRST_FREE;
+      for (int a = 0; a < n; a++) {
+        bad += dims[a] % 2 != 0 || dims[a] < PN_DIM_FIRST_FREE;
+        for (int b = 0; b < a; b++) bad += dims[a] == dims[b];
+        if (dims[a] + 2 > top) top = dims[a] + 2;
+      }
+      bad += top != PN_DIM_FIRST_FREE + 2u * (uint32_t)n;   /* no gap */
+      layouts++;
+      pn_sampler_free(s);
+    }
+  CHECK(layouts == 64 && bad == 0);
+  /* a scene of one area light and nothing else: the light takes the pair after the pixel's */
+  pn_sampler_layout l = pn_sampler_layout_make(false, false, 1, false, false);
+  CHECK(l.bounce == 2 && l.stride == 2 && l.lens == PN_DIM_NONE && l.time == PN_DIM_NONE);
+  CHECK(pn_sampler_dim_light(NULL, 1, 0) == PN_DIM_NONE);
+  pn_sampler *c = pn_sampler_new("center", 1, 0);
+  CHECK(pn_sampler_get(c, 0, 0, 0, PN_DIM_NONE) == 0.5);
+  pn_sampler_free(c);
+}
+
 int main(void) {
   test_construct();
+  test_layout();
   test_pure();
   test_distribution();
   return check_summary("test_sampler");

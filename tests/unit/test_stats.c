@@ -81,6 +81,16 @@ static const char *soft =
   "plane { y, 0 pigment { rgb 0.8 } }\n"
   "sphere { <0,0.8,0>, 0.8 pigment { rgb <0.9,0.3,0.2> } }\n";
 
+/* blur_reflect only inside a texture_map: the scene still takes the effect's samples */
+static const char *gloss_in_map =
+  "#version 3.7;\nglobal_settings { assumed_gamma 1 }\n"
+  "camera { location <0,2,-6> look_at <0,0.8,0> }\n"
+  "light_source { <3,6,-4> rgb 1 }\n"
+  "plane { y, 0 pigment { checker rgb 0.9, rgb 0.3 } }\n"
+  "sphere { <0,0.8,0>, 0.8 texture { gradient x texture_map {\n"
+  "  [0 pigment { rgb 0.8 } finish { reflection 0.8 blur_reflect 0.3 }]\n"
+  "  [1 pigment { rgb 0.8 } finish { reflection 0.8 blur_reflect 0.3 }] } } }\n";
+
 static void test_plain(void) {
   pn_scene sc;
   CHECK(load(plain, &sc) == 0);
@@ -95,6 +105,12 @@ static void test_plain(void) {
   CHECK(st.reflected_rays > 0 && st.refracted_rays > 0 && st.shadow_rays > 0);
   CHECK(st.total_rays == st.camera_rays + st.shadow_rays + st.reflected_rays + st.refracted_rays);
   CHECK(st.nonfinite == 0 && st.bad_x == -1 && st.passes == 1);
+  pn_image_free(im);
+  pn_scene_free(&sc);
+  CHECK(load(gloss_in_map, &sc) == 0);
+  im = pn_image_new(W, H);
+  CHECK(pn_render(&sc, &o, im, &st) == PN_RENDER_OK);
+  CHECK(st.spp_min == 16 && st.spp_max == 16);
   pn_image_free(im);
   pn_scene_free(&sc);
 }
