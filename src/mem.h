@@ -1,7 +1,10 @@
-/* mem.h — large zeroed arrays with their pages faulted in at once. Under a hypervisor a
- * first-touch page fault (one per 4 KB) costs microseconds, more than building a BVH node or
- * shading a pixel: with the render's per-pixel arrays populated (and crosscheck.c's buffer
- * out of thread-local storage) the first 1-spp pass at 160x120 went from 7.8 to 6.3 ms. */
+/* mem.h — large zeroed arrays with their pages faulted in at once, in huge pages where the
+ * system has them. Under a hypervisor a first touch of a 4 KB page costs microseconds, more
+ * than shading a pixel: 10.8 us here for a page not yet faulted in, and still 4.5 us after
+ * MADV_POPULATE_WRITE (the hypervisor's own page tables fill on first use), against 0.02 us
+ * per 4 KB inside a populated 2 MB page. The first 1-spp pass of a progressive render at
+ * 160x120 (2.5 MB of per-pixel arrays) took 13.8 ms against 10.1 ms for the second; 10.6 ms
+ * in huge pages. */
 #ifndef PN_MEM_H
 #define PN_MEM_H
 #include <stddef.h>
@@ -10,7 +13,12 @@
  * elsewhere, or on failure, nothing: it is advice). */
 void pn_mem_populate(void *p, size_t bytes);
 
-/* calloc(n, size), populated when it is at least 256 KB. NULL on overflow or no memory. */
+/* Zeroed memory for n elements of size bytes, 64-byte aligned; from 256 KB on, mapped in
+ * 2 MB-aligned transparent huge pages (Linux, where enabled) and populated. Freed with
+ * pn_mem_free only. NULL on overflow or no memory. */
 void *pn_mem_calloc(size_t n, size_t size);
+
+/* Free a block of pn_mem_calloc (NULL: nothing). */
+void pn_mem_free(void *p);
 
 #endif
