@@ -1,6 +1,7 @@
 /* gloss.c — importance-sampled glossy perturbation of reflected and refracted rays (see
  * gloss.h for the definition). */
 #include <math.h>
+#include <stdbool.h>
 #include "gloss.h"
 
 #define NEWTON_STEPS 40
@@ -20,17 +21,22 @@ static double marginal(double x, double h, double sh, double *dfdx) {
 
 /* x in [-h, h] with F(x, h) = target (F increasing in x), by safeguarded Newton; ash =
  * asinh(h). The start: F(x, h) ≈ asinh(h) asinh(x), since ∂F/∂x ≈ asinh(h) / √(1 + x²) for
- * small h. At h = 0.1 (blur 0.2) it takes 3.4 evaluations of F instead of the 6.0 that
- * x = target / asinh(h) took, and ends nearer: |F - target| ≤ 1e-16, was 6e-14. */
+ * small h. A Newton step s leaves an error of about M s², M = max|F''| / (2 min F') ≤ 1.5 for
+ * any h (≈ h/2 for small h), so after a Newton step under 1e-8 h the error is below 2e-16 h
+ * and no evaluation is spent to confirm it. Evaluations of F per inversion: 1.9 at blur 0.2,
+ * 2.8 at 2, 5.2 at 50 (3.2, 7.3, 14 when a step under 1e-15 was required and confirmed).
+ * An exact root (g = 0) ends it: it used to fail the bracket test and be bisected away. */
 static double invert_marginal(double h, double ash, double target) {
   double lo = -h, hi = h, x = sinh(target / fmax(ash, 1e-300)), sh = sqrt(1.0 + h * h);
   if (!(x > lo && x < hi)) x = 0.0;
   for (int i = 0; i < NEWTON_STEPS; i++) {
     double d, g = marginal(x, h, sh, &d) - target;
+    if (g == 0.0) return x;
     if (g > 0.0) hi = x; else lo = x;
     double nx = x - g / d;
-    if (!(nx > lo && nx < hi)) nx = 0.5 * (lo + hi);
-    if (fabs(nx - x) <= 1e-15 * fmax(1.0, fabs(x))) return nx;
+    bool newton = nx > lo && nx < hi;
+    if (!newton) nx = 0.5 * (lo + hi);   /* outside the bracket: bisect */
+    if (newton ? fabs(nx - x) <= 1e-8 * h : hi - lo <= 1e-15 * h) return nx;
     x = nx;
   }
   return x;

@@ -197,6 +197,7 @@ double pn_shade_fog_factor(const pn_fog *fog, pn_vec3 org, pn_vec3 dir, double d
  * so a filtering fog tints what lies behind it and still adds its colour. Several fogs are
  * not layered one over the other: their transmittances multiply and their colours add. */
 static pn_rgb apply_fogs(const pn_scene *s, pn_rgb col, const pn_ray *ray, double dist) {
+  if (s->n_fogs == 0) return col;
   pn_vec3 d = pn_v3_norm(ray->dir);
   pn_rgb pass = rgb1(1.0), add = rgb1(0.0);
   for (int i = 0; i < s->n_fogs; i++) {

@@ -163,6 +163,21 @@ static void test_gloss(void) {
     }
     CHECK(chi2_ok(obs, exp_, 64));
   }
+  /* the marginal's inversion: F(x, h) = (2u - 1) F(h, h) to rounding, from a near-mirror
+   * side to a very wide one */
+  double worst = 0.0;
+  const double wide[5] = {1e-4, 0.02, 0.2, 2.0, 50.0};
+  for (int t = 0; t < 5; t++) {
+    double h = wide[t] / 2, total = pn_gloss_F(h, h);
+    for (int i = 0; i <= 1000; i++) {
+      double u = i / 1000.0 * 0x1.fffffffffffffp-1, x, y;
+      pn_gloss_square(wide[t], u, 0.5, &x, &y);
+      double r = fabs(pn_gloss_F(x, h) - (2.0 * u - 1.0) * total) / total;
+      if (r > worst) worst = r;
+    }
+  }
+  printf("gloss: worst relative residual of the marginal's inversion %.2g\n", worst);
+  CHECK(worst < 1e-13);
   /* a = 0 is the mirror; a folded direction stays above the surface */
   pn_vec3 r = pn_v3_norm(pn_v3(0.3, 0.2, 0.9)), up = pn_v3(0, 0, 1);
   pn_vec3 d0 = pn_gloss_dir(r, up, 0.0, 0.3, 0.8);
