@@ -13,7 +13,8 @@ typedef struct block_head {
   void *map;        /* the mapping's start (the head itself), NULL: from calloc */
   size_t map_len;   /* the mapping's length */
 } block_head;
-#define HEAD 64     /* keeps the block 64-byte aligned */
+#define HEAD 64     /* keeps the block as aligned as the memory under it (64 is a multiple of
+                       malloc's alignment) */
 #define HUGE_PAGE ((size_t)1 << 21)
 
 void pn_mem_populate(void *p, size_t bytes) {

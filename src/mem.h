@@ -13,9 +13,9 @@
  * elsewhere, or on failure, nothing: it is advice). */
 void pn_mem_populate(void *p, size_t bytes);
 
-/* Zeroed memory for n elements of size bytes, 64-byte aligned; from 256 KB on, mapped in
- * 2 MB-aligned transparent huge pages (Linux, where enabled) and populated. Freed with
- * pn_mem_free only. NULL on overflow or no memory. */
+/* Zeroed memory for n elements of size bytes, aligned as malloc's; from 256 KB on, mapped in
+ * 2 MB-aligned transparent huge pages (Linux, where enabled; then 64-byte aligned) and
+ * populated. Freed with pn_mem_free only. NULL on overflow or no memory. */
 void *pn_mem_calloc(size_t n, size_t size);
 
 /* Free a block of pn_mem_calloc (NULL: nothing). */

@@ -4,9 +4,11 @@
 
 #include "check.h"
 #include "image.h"
+#include "mem.h"
 
 #include <dirent.h>
 #include <errno.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -452,8 +454,29 @@ static void test_failures(void) {
   pn_image_free(img);
 }
 
+/* mem.c's blocks, small (calloc) and large (mapped, huge pages where there are any): zeroed,
+ * writable to their last byte, aligned, freed; an overflowing size is refused. */
+static void test_mem(void) {
+  const size_t sizes[5] = {1, 1000, (size_t)1 << 18, 3u << 20, 5000001};
+  for (int k = 0; k < 5; k++) {
+    unsigned char *p = pn_mem_calloc(sizes[k], 1);
+    CHECK(p != NULL);
+    if (!p) continue;
+    CHECK(((uintptr_t)p & 15) == 0);
+    size_t nonzero = 0;
+    for (size_t i = 0; i < sizes[k]; i++) nonzero += p[i] != 0;
+    CHECK(nonzero == 0);
+    memset(p, 0xab, sizes[k]);
+    CHECK(p[sizes[k] - 1] == 0xab);
+    pn_mem_free(p);
+  }
+  CHECK(pn_mem_calloc(SIZE_MAX / 2, 4) == NULL);
+  pn_mem_free(NULL);
+}
+
 int main(void) {
   if (setup_scratch() != 0) return 1;
+  test_mem();
   test_gamma();
   test_quantize();
   test_formats();
