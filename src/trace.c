@@ -2,6 +2,7 @@
  * whole shutter —, the top-level BVH) and the nearest-hit and shadow queries over it, moving
  * objects tested at the ray's time. */
 #include <math.h>
+#include <stdbool.h>
 #include <stdlib.h>
 #include <string.h>
 #include "motion.h"
@@ -10,23 +11,31 @@
 
 /* ---- the prepared scene */
 
+/* Objects per leaf of the top-level BVH. */
+#define TOP_LEAF 2
+
 static int build_bvh(pn_render_scene *rs) {
   size_t nb = 0;
   for (size_t i = 0; i < rs->n_objects; i++) nb += rs->objects[i].bounded;
+  /* A BVH of one leaf (TOP_LEAF objects or fewer) adds only its box test and the ray's float
+   * copy to testing the objects themselves, which cost more than the tests at 2 objects
+   * (translucency.pov: 13% of its time): then every object is tested in turn. */
+  bool flat = nb <= TOP_LEAF;
+  if (flat) nb = 0;
   double *box = malloc((nb ? nb : 1) * 6 * sizeof *box);
   uint32_t *map = malloc((nb ? nb : 1) * sizeof *map);
-  rs->unbounded = malloc((rs->n_objects - nb + 1) * sizeof *rs->unbounded);
-  if (!box || !map || !rs->unbounded) { free(box); free(map); return -1; }
+  rs->linear = malloc((rs->n_objects - nb + 1) * sizeof *rs->linear);
+  if (!box || !map || !rs->linear) { free(box); free(map); return -1; }
   size_t k = 0;
   for (size_t i = 0; i < rs->n_objects; i++) {
     const pn_render_object *ro = &rs->objects[i];
-    if (!ro->bounded) { rs->unbounded[rs->n_unbounded++] = (uint32_t)i; continue; }
+    if (!ro->bounded || flat) { rs->linear[rs->n_linear++] = (uint32_t)i; continue; }
     double *b = box + 6 * k;
     b[0] = ro->lo.x; b[1] = ro->lo.y; b[2] = ro->lo.z;
     b[3] = ro->hi.x; b[4] = ro->hi.y; b[5] = ro->hi.z;
     map[k++] = (uint32_t)i;
   }
-  int err = pn_bvh_build(&rs->bvh, box, nb, 2);
+  int err = pn_bvh_build(&rs->bvh, box, nb, TOP_LEAF);
   if (!err)   /* the BVH's primitive ids become object indices */
     for (size_t i = 0; i < rs->bvh.n_prims; i++) rs->bvh.prims[i] = map[rs->bvh.prims[i]];
   free(box);
@@ -68,12 +77,12 @@ int pn_render_scene_init(pn_render_scene *rs, const pn_scene *scene) {
 void pn_render_scene_free(pn_render_scene *rs) {
   for (size_t i = 0; i < rs->n_objects; i++) pn_csg_free(&rs->objects[i].node);
   free(rs->objects);
-  free(rs->unbounded);
+  free(rs->linear);
   pn_bvh_free(&rs->bvh);
   pn_csg_cache_free(&rs->cache);
   rs->objects = NULL;
-  rs->unbounded = NULL;
-  rs->n_objects = rs->n_casters = rs->n_unbounded = 0;
+  rs->linear = NULL;
+  rs->n_objects = rs->n_casters = rs->n_linear = 0;
 }
 
 /* ---- tracing */
@@ -122,11 +131,12 @@ static bool any_leaf(void *ctx, uint32_t prim, const pn_bvh_ray *r, double tmin,
 bool pn_trace_query(const pn_render_scene *rs, const pn_ray *ray, double tmin, double tmax,
                     unsigned skip, pn_hit *hit) {
   pn_bvh_ray r;
-  pn_bvh_ray_init(&r, ray);
+  if (rs->bvh.root != PN_BVH_EMPTY) pn_bvh_ray_init(&r, ray);
+  else r.ray = *ray;   /* the objects tested in turn read the ray alone */
   query q = {rs, skip, hit};
   bool found = false;
-  for (size_t i = 0; i < rs->n_unbounded; i++)
-    if (nearest_leaf(&q, rs->unbounded[i], &r, tmin, &tmax)) found = true;
+  for (size_t i = 0; i < rs->n_linear; i++)
+    if (nearest_leaf(&q, rs->linear[i], &r, tmin, &tmax)) found = true;
   if (pn_bvh_nearest(&rs->bvh, &r, tmin, &tmax, nearest_leaf, &q)) found = true;
   return found;
 }
@@ -138,11 +148,12 @@ bool pn_trace_nearest(const pn_render_scene *rs, const pn_ray *ray, double tmin,
 
 bool pn_trace_occluded(const pn_render_scene *rs, const pn_ray *ray, double tmin, double tmax) {
   pn_bvh_ray r;
-  pn_bvh_ray_init(&r, ray);
+  if (rs->bvh.root != PN_BVH_EMPTY) pn_bvh_ray_init(&r, ray);
+  else r.ray = *ray;
   query q = {rs, PN_OBJ_NO_SHADOW, NULL};
-  for (size_t i = 0; i < rs->n_unbounded; i++) {
+  for (size_t i = 0; i < rs->n_linear; i++) {
     double tm = tmax;
-    if (any_leaf(&q, rs->unbounded[i], &r, tmin, &tm)) return true;
+    if (any_leaf(&q, rs->linear[i], &r, tmin, &tm)) return true;
   }
   return pn_bvh_any(&rs->bvh, &r, tmin, tmax, any_leaf, &q);
 }

@@ -44,8 +44,9 @@ typedef struct pn_render_scene {
   pn_render_object *objects;    /* every top-level object (except bare lights), scene order */
   size_t n_objects;
   size_t n_casters;             /* how many cast shadows (no PN_OBJ_NO_SHADOW) */
-  uint32_t *unbounded;          /* indices of the unbounded objects */
-  size_t n_unbounded;
+  uint32_t *linear;             /* indices of the objects tested in turn, outside the BVH: the
+                                   unbounded ones, and all when the BVH would be one leaf */
+  size_t n_linear;
   pn_bvh bvh;                   /* over the bounded objects; prims index objects */
   pn_csg_cache cache;           /* prepared primitive data (mesh BVHs, shared by instances) */
   pn_rgb background;            /* colour of rays that hit nothing */

@@ -31,9 +31,11 @@ static pn_vec3 rnd_dir(void) {
   }
 }
 
-static void test_scene(void) {
-  enum { N = 3000, RAYS = 100000 };
-  pn_object *objs = calloc(N, sizeof *objs);
+/* n objects: a BVH over them, or (n <= 2, one leaf's worth) none, every object tested in
+ * turn; for few objects the rays aim near one of them, so that they hit. */
+static void test_scene(int N) {
+  enum { RAYS = 100000 };
+  pn_object *objs = calloc((size_t)N, sizeof *objs);
   pn_scene s;
   pn_scene_init(&s);
   for (int i = 0; i < N; i++) {
@@ -60,10 +62,16 @@ static void test_scene(void) {
   }
   pn_render_scene rs;
   CHECK(pn_render_scene_init(&rs, &s) == 0);
-  CHECK(rs.n_unbounded == 0 && rs.bvh.n_prims == N);
+  if (N <= 2) CHECK(rs.n_linear == (size_t)N && rs.bvh.n_prims == 0);
+  else CHECK(rs.n_linear == 0 && rs.bvh.n_prims == (size_t)N);
   int wrong = 0, wrong_occ = 0, hits = 0;
   for (int k = 0; k < RAYS; k++) {
     pn_ray ray = {rnd_vec(-60, 60), rnd_dir(), 0};
+    if (N < 100) {   /* at a point of a random object's world box */
+      const pn_render_object *ro = &rs.objects[(int)(rnd() * N)];
+      pn_vec3 at = pn_v3(rnd_in(ro->lo.x, ro->hi.x), rnd_in(ro->lo.y, ro->hi.y), rnd_in(ro->lo.z, ro->hi.z));
+      ray.dir = pn_v3_norm(pn_v3_sub(at, ray.org));
+    }
     if (k % 4 == 0) ray.dir = pn_v3_scale(ray.dir, rnd_in(0.1, 10));   /* unnormalised */
     double tmax = k % 5 == 0 ? rnd_in(1, 50) : INFINITY;
     pn_hit h, b;
@@ -85,8 +93,8 @@ static void test_scene(void) {
     if (fh != fb || (fh && (h.t != bt))) wrong++;
     if (pn_trace_occluded(&rs, &ray, 1e-9, tmax) != occ) wrong_occ++;
   }
-  printf("# top level: %d rays, %d hits, %d nearest mismatches, %d shadow mismatches\n", RAYS,
-         hits, wrong, wrong_occ);
+  printf("# top level, %d objects: %d rays, %d hits, %d nearest mismatches, %d shadow mismatches\n",
+         N, RAYS, hits, wrong, wrong_occ);
   CHECK(hits > RAYS / 10);
   CHECK(wrong == 0);
   CHECK(wrong_occ == 0);
@@ -252,7 +260,10 @@ static void test_threads(void) {
 
 int main(void) {
   test_threads();
-  test_scene();
+  test_scene(3000);
+  test_scene(3);
+  test_scene(2);
+  test_scene(1);
   test_mesh();
   test_degenerate();
   return check_summary("test_bvh");
