@@ -59,8 +59,13 @@ typedef struct job {
   int running;                     /* workers not yet finished */
 } job;
 
+/* Each worker on cache lines of its own: its counters change at every ray and sample, and a
+ * line shared with the next worker's went back and forth between the cores. Where the heap
+ * put the array decided it (argv's length moved it): gloss.pov at 160x120, 64 spp, 2 threads
+ * took 0.17 s or 0.29 s depending on the length of the --reference path. */
+#define WORKER_ALIGN 64
 typedef struct worker {
-  job *job;
+  _Alignas(WORKER_ALIGN) job *job;
   pthread_t thread;
   pn_shade_ctx ctx;                /* this worker's counters: touched by it alone */
   atomic_uint_fast64_t rays_seen;  /* its ray count, published once per tile for progress */
@@ -700,7 +705,8 @@ static int run(const pn_render_scene *rs, const pn_sampler *smp, const pn_render
     if (film_ok) jb.film = &film;
   }
   int n = thread_count(o, jb.n_tiles);
-  worker *w = calloc((size_t)n, sizeof *w);
+  worker *w = aligned_alloc(WORKER_ALIGN, (size_t)n * sizeof *w);   /* (sizeof: whole lines) */
+  if (w) memset(w, 0, (size_t)n * sizeof *w);
   int rc = PN_RENDER_ENOMEM;
   if (w && film_ok && (jb.acc || !(o->progressive || o->spp_layer || o->var_layer)) &&
       (jb.flags || !jb.adaptive)) {
