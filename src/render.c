@@ -105,7 +105,8 @@ static unsigned own_gloss(const pn_object *o) {
 static unsigned object_gloss(pn_object *const *objs, size_t n, int depth) {
   unsigned g = 0;
   for (size_t i = 0; i < n && depth < 64; i++)
-    g |= own_gloss(objs[i]) | object_gloss(objs[i]->children, (size_t)objs[i]->n_children, depth + 1);
+    g |= own_gloss(objs[i]) |
+         object_gloss(objs[i]->children, (size_t)objs[i]->n_children, depth + 1);
   return g;
 }
 
@@ -759,7 +760,6 @@ int pn_render(const pn_scene *scene, const pn_render_opts *opts, pn_image *out,
   if (!smp) return PN_RENDER_ESAMPLER;   /* (or no memory for a few bytes) */
   if (smp->spp < plan.max_spp) plan.min_spp = plan.max_spp = smp->spp;
   smp->layout = scene_layout(scene);
-
   pn_render_scene rs;
   if (pn_render_scene_init(&rs, scene) != 0) {
     pn_sampler_free(smp);

@@ -69,7 +69,8 @@ static void test_scene(int N) {
     pn_ray ray = {rnd_vec(-60, 60), rnd_dir(), 0};
     if (N < 100) {   /* at a point of a random object's world box */
       const pn_render_object *ro = &rs.objects[(int)(rnd() * N)];
-      pn_vec3 at = pn_v3(rnd_in(ro->lo.x, ro->hi.x), rnd_in(ro->lo.y, ro->hi.y), rnd_in(ro->lo.z, ro->hi.z));
+      pn_vec3 at = pn_v3(rnd_in(ro->lo.x, ro->hi.x), rnd_in(ro->lo.y, ro->hi.y),
+                         rnd_in(ro->lo.z, ro->hi.z));
       ray.dir = pn_v3_norm(pn_v3_sub(at, ray.org));
     }
     if (k % 4 == 0) ray.dir = pn_v3_scale(ray.dir, rnd_in(0.1, 10));   /* unnormalised */
