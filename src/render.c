@@ -36,6 +36,20 @@ typedef struct pixel_acc {
   uint32_t kept;                   /* finite samples */
 } pixel_acc;
 
+/* A pixel's accumulator as kept between rounds: what every progressive or layered render
+ * needs (32 bytes), and the statistics only tracking renders need (80 bytes, a second array),
+ * so that a progressive render touches 32 bytes a pixel, not 112 (fresh pages cost
+ * microseconds each here: mem.h). render_pixel works on a whole pixel_acc. */
+typedef struct pixel_core {
+  pn_rgb sum;                      /* as pixel_acc's */
+  uint32_t n, kept;
+} pixel_core;
+typedef struct pixel_stats {
+  double mean[3], m2[3], half[3];  /* as pixel_acc's */
+  uint32_t half_kept;
+  float err2;
+} pixel_stats;
+
 /* What all workers share. Only the atomics and the mutex-protected counter change. */
 typedef struct job {
   const pn_render_scene *rs;
@@ -44,7 +58,8 @@ typedef struct job {
   pn_render_plan plan;             /* counts, jitter, adaptive tolerance */
   pn_film *film;                   /* NULL: the 1-pixel box, each pixel its samples' mean */
   pn_image *out;
-  pixel_acc *acc;                  /* NULL, or one per pixel (progressive, layers) */
+  pixel_core *acc;                 /* NULL, or one per pixel (progressive, layers) */
+  pixel_stats *stats;              /* NULL, or one per pixel (when tracked) */
   uint32_t pass_end;               /* this pass brings every pixel to this many samples */
   uint32_t level;                  /* this round brings the pixels it visits to this many */
   bool first_round;                /* the pass's first round (progress counts it) */
@@ -317,11 +332,11 @@ static void stats_level(pixel_acc *pa) {
  * image's error for its total samples is least when every pixel stops at the same err²/n
  * (a fixed error bound instead gave soft_shadow 1.04-1.20x fewer samples than uniform at
  * equal RMSE, this 1.20-1.37x; dof 1.47-1.62x, now 1.55-1.77x). */
-static bool stats_converged(const pixel_acc *pa, const pn_render_plan *p) {
+static bool stats_converged(const pixel_stats *pa, uint32_t n, const pn_render_plan *p) {
   if (pa->half_kept == 0) return false;
   double lum = 0.2126 * pa->mean[0] + 0.7152 * pa->mean[1] + 0.0722 * pa->mean[2];
   double limit = p->tolerance * (fabs(lum) + NOISE_FLOOR) / p->z;
-  return pa->err2 <= limit * limit * pa->n / (p->min_spp > 0 ? p->min_spp : 1);
+  return pa->err2 <= limit * limit * n / (p->min_spp > 0 ? p->min_spp : 1);
 }
 
 /* One camera sample of pixel (x, y): its film position and colour. */
@@ -355,6 +370,22 @@ static void note_nonfinite(worker *w, int x, int y, uint32_t s) {
   if (key < w->bad_key) w->bad_key = key;
 }
 
+static void stats_load(const pixel_stats *st, pixel_acc *a) {
+  memcpy(a->mean, st->mean, sizeof a->mean);
+  memcpy(a->m2, st->m2, sizeof a->m2);
+  memcpy(a->half, st->half, sizeof a->half);
+  a->half_kept = st->half_kept;
+  a->err2 = st->err2;
+}
+
+static void stats_store(const pixel_acc *a, pixel_stats *st) {
+  memcpy(st->mean, a->mean, sizeof st->mean);
+  memcpy(st->m2, a->m2, sizeof st->m2);
+  memcpy(st->half, a->half, sizeof st->half);
+  st->half_kept = a->half_kept;
+  st->err2 = a->err2;
+}
+
 /* Adaptive sampling's pixel flags: converged, and visited in the next round. */
 enum { CONV = 1, ACTIVE = 2 };
 
@@ -363,8 +394,13 @@ static void render_pixel(job *jb, worker *w, int x, int y) {
   size_t idx = (size_t)y * (size_t)jb->out->width + (size_t)x;
   if (jb->flags && !(jb->flags[idx] & ACTIVE)) return;
   pixel_acc a;
-  if (jb->acc) a = jb->acc[idx];
-  else memset(&a, 0, sizeof a);
+  memset(&a, 0, sizeof a);
+  if (jb->acc) {
+    a.sum = jb->acc[idx].sum;
+    a.n = jb->acc[idx].n;
+    a.kept = jb->acc[idx].kept;
+  }
+  if (jb->stats) stats_load(&jb->stats[idx], &a);
   w->ctx.px = (uint32_t)x;
   w->ctx.py = (uint32_t)y;
   while (a.n < jb->level) {
@@ -388,7 +424,8 @@ static void render_pixel(job *jb, worker *w, int x, int y) {
   if (a.n < w->n_min) w->n_min = a.n;
   if (a.n > w->n_max) w->n_max = a.n;
   w->n_sum += a.n;
-  if (jb->acc) jb->acc[idx] = a;
+  if (jb->acc) jb->acc[idx] = (pixel_core){a.sum, a.n, a.kept};
+  if (jb->stats) stats_store(&a, &jb->stats[idx]);
   if (jb->film) return;
   double inv = a.kept ? 1.0 / a.kept : 0.0;
   float *o = &jb->out->rgba[idx * 4];
@@ -405,7 +442,7 @@ static size_t mark_active(job *jb) {
   int W = jb->out->width, H = jb->out->height;
   size_t active = 0;
   for (size_t i = 0; i < (size_t)W * (size_t)H; i++)
-    jb->flags[i] = stats_converged(&jb->acc[i], &jb->plan) ? CONV : 0;
+    jb->flags[i] = stats_converged(&jb->stats[i], jb->acc[i].n, &jb->plan) ? CONV : 0;
   for (int y = 0; y < H; y++)
     for (int x = 0; x < W; x++) {
       bool all = true;
@@ -579,12 +616,14 @@ static uint32_t pass_count(const pn_render_opts *o, uint32_t max, int i) {
 static void fill_layers(const job *jb, const pn_render_opts *o) {
   size_t n = (size_t)jb->out->width * (size_t)jb->out->height;
   for (size_t i = 0; i < n && jb->acc; i++) {
-    const pixel_acc *a = &jb->acc[i];
+    const pixel_core *a = &jb->acc[i];
     if (o->spp_layer) o->spp_layer[i] = (float)a->n;
-    if (o->var_layer)
-      o->var_layer[i] = a->kept > 1 ? (float)((a->m2[0] + a->m2[1] + a->m2[2]) /
+    if (o->var_layer && jb->stats) {
+      const double *m2 = jb->stats[i].m2;
+      o->var_layer[i] = a->kept > 1 ? (float)((m2[0] + m2[1] + m2[2]) /
                                               (3.0 * (a->kept - 1) * a->kept))
                                     : 0.0f;
+    }
   }
 }
 
@@ -592,6 +631,7 @@ static void fill_layers(const job *jb, const pn_render_opts *o) {
 static void job_clear(job *jb) {
   size_t n = (size_t)jb->out->width * (size_t)jb->out->height;
   if (jb->acc) memset(jb->acc, 0, n * sizeof *jb->acc);
+  if (jb->stats) memset(jb->stats, 0, n * sizeof *jb->stats);
   if (jb->film) pn_film_clear(jb->film);
 }
 
@@ -695,6 +735,7 @@ static int run(const pn_render_scene *rs, const pn_sampler *smp, const pn_render
   size_t pixels = (size_t)out->width * (size_t)out->height;
   if (o->progressive || o->spp_layer || o->var_layer || jb.adaptive)
     jb.acc = pn_mem_calloc(pixels, sizeof *jb.acc);
+  if (jb.track) jb.stats = pn_mem_calloc(pixels, sizeof *jb.stats);
   if (jb.adaptive) jb.flags = malloc(pixels);
   if (jb.flags) memset(jb.flags, ACTIVE, pixels);
   pn_filter filter;
@@ -710,6 +751,7 @@ static int run(const pn_render_scene *rs, const pn_sampler *smp, const pn_render
   if (w) memset(w, 0, (size_t)n * sizeof *w);
   int rc = PN_RENDER_ENOMEM;
   if (w && film_ok && (jb.acc || !(o->progressive || o->spp_layer || o->var_layer)) &&
+      (jb.stats || !jb.track) &&
       (jb.flags || !jb.adaptive)) {
     for (int i = 0; i < n; i++) {
       atomic_init(&w[i].rays_seen, 0);
@@ -735,6 +777,7 @@ static int run(const pn_render_scene *rs, const pn_sampler *smp, const pn_render
   }
   free(w);
   pn_mem_free(jb.acc);
+  pn_mem_free(jb.stats);
   free(jb.flags);
   if (jb.film) pn_film_free(jb.film);
   job_destroy(&jb);
