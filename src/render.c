@@ -26,29 +26,25 @@
 #define MAX_THREADS 1024
 
 /* One pixel's accumulated samples; kept across the passes of a progressive render. */
-typedef struct pixel_acc {
+/* A pixel's accumulator as kept between rounds: what every progressive or layered render
+ * needs (32 bytes), and in a second array the statistics only tracking renders need (80
+ * bytes), so that a progressive render touches 32 bytes a pixel, not 112 (fresh pages cost
+ * microseconds each here: mem.h). render_pixel works on a whole pixel_acc. */
+typedef struct pixel_core {
   pn_rgb sum;                      /* Σ of the finite samples (box filter) */
+  uint32_t n;                      /* samples taken (finite or not): the next sample index */
+  uint32_t kept;                   /* finite samples */
+} pixel_core;
+typedef struct pixel_stats {
   double mean[3], m2[3];           /* Welford over the finite samples, when tracked */
   double half[3];                  /* adaptive: the mean of the samples before this level */
   uint32_t half_kept;              /* how many finite samples that mean has */
   float err2;                      /* adaptive: squared error of the mean, estimated */
-  uint32_t n;                      /* samples taken (finite or not): the next sample index */
-  uint32_t kept;                   /* finite samples */
-} pixel_acc;
-
-/* A pixel's accumulator as kept between rounds: what every progressive or layered render
- * needs (32 bytes), and the statistics only tracking renders need (80 bytes, a second array),
- * so that a progressive render touches 32 bytes a pixel, not 112 (fresh pages cost
- * microseconds each here: mem.h). render_pixel works on a whole pixel_acc. */
-typedef struct pixel_core {
-  pn_rgb sum;                      /* as pixel_acc's */
-  uint32_t n, kept;
-} pixel_core;
-typedef struct pixel_stats {
-  double mean[3], m2[3], half[3];  /* as pixel_acc's */
-  uint32_t half_kept;
-  float err2;
 } pixel_stats;
+typedef struct pixel_acc {
+  pixel_core c;
+  pixel_stats st;
+} pixel_acc;
 
 /* What all workers share. Only the atomics and the mutex-protected counter change. */
 typedef struct job {
@@ -295,11 +291,11 @@ bool pn_render_plan_make(const pn_scene *sc, const pn_render_opts *o, pn_render_
   return true;
 }
 
-static void stats_add(pixel_acc *pa, pn_rgb c) {
+static void stats_add(pixel_stats *pa, uint32_t kept, pn_rgb c) {
   double v[3] = {c.r, c.g, c.b};
   for (int k = 0; k < 3; k++) {
     double d = v[k] - pa->mean[k];
-    pa->mean[k] += d / pa->kept;
+    pa->mean[k] += d / kept;
     pa->m2[k] += d * (v[k] - pa->mean[k]);
   }
 }
@@ -311,12 +307,11 @@ static void stats_add(pixel_acc *pa, pn_rgb c) {
  * Carlo, and stop nothing where the colour varies smoothly). Averaged over the channels;
  * never below a quarter of the last level's estimate, so a single lucky agreement of the
  * halves does not end a noisy pixel. */
-static void stats_level(pixel_acc *pa) {
-  if (pa->half_kept == 0 || pa->kept <= pa->half_kept) return;
+static void stats_level(pixel_stats *pa, uint32_t kept) {
+  if (pa->half_kept == 0 || kept <= pa->half_kept) return;
   double e = 0.0;
   for (int k = 0; k < 3; k++) {
-    double rest = (pa->mean[k] * pa->kept - pa->half[k] * pa->half_kept) /
-                  (pa->kept - pa->half_kept);
+    double rest = (pa->mean[k] * kept - pa->half[k] * pa->half_kept) / (kept - pa->half_kept);
     e += 0.25 * (pa->half[k] - rest) * (pa->half[k] - rest);
   }
   float prev = pa->err2;
@@ -370,22 +365,6 @@ static void note_nonfinite(worker *w, int x, int y, uint32_t s) {
   if (key < w->bad_key) w->bad_key = key;
 }
 
-static void stats_load(const pixel_stats *st, pixel_acc *a) {
-  memcpy(a->mean, st->mean, sizeof a->mean);
-  memcpy(a->m2, st->m2, sizeof a->m2);
-  memcpy(a->half, st->half, sizeof a->half);
-  a->half_kept = st->half_kept;
-  a->err2 = st->err2;
-}
-
-static void stats_store(const pixel_acc *a, pixel_stats *st) {
-  memcpy(st->mean, a->mean, sizeof st->mean);
-  memcpy(st->m2, a->m2, sizeof st->m2);
-  memcpy(st->half, a->half, sizeof st->half);
-  st->half_kept = a->half_kept;
-  st->err2 = a->err2;
-}
-
 /* Adaptive sampling's pixel flags: converged, and visited in the next round. */
 enum { CONV = 1, ACTIVE = 2 };
 
@@ -395,43 +374,39 @@ static void render_pixel(job *jb, worker *w, int x, int y) {
   if (jb->flags && !(jb->flags[idx] & ACTIVE)) return;
   pixel_acc a;
   memset(&a, 0, sizeof a);
-  if (jb->acc) {
-    a.sum = jb->acc[idx].sum;
-    a.n = jb->acc[idx].n;
-    a.kept = jb->acc[idx].kept;
-  }
-  if (jb->stats) stats_load(&jb->stats[idx], &a);
+  if (jb->acc) a.c = jb->acc[idx];
+  if (jb->stats) a.st = jb->stats[idx];
   w->ctx.px = (uint32_t)x;
   w->ctx.py = (uint32_t)y;
-  while (a.n < jb->level) {
-    if (jb->flags && a.n == jb->level / 2) {
-      memcpy(a.half, a.mean, sizeof a.half);
-      a.half_kept = a.kept;
+  while (a.c.n < jb->level) {
+    if (jb->flags && a.c.n == jb->level / 2) {
+      memcpy(a.st.half, a.st.mean, sizeof a.st.half);
+      a.st.half_kept = a.c.kept;
     }
     double sx, sy;
-    uint32_t s = a.n++;
+    uint32_t s = a.c.n++;
     pn_rgb c = camera_sample(jb, &w->ctx, x, y, s, &sx, &sy);
     if (!(fabs(c.r) <= FLT_MAX && fabs(c.g) <= FLT_MAX && fabs(c.b) <= FLT_MAX)) {
       note_nonfinite(w, x, y, s);
       continue;
     }
-    a.kept++;
+    a.c.kept++;
     if (jb->film) pn_film_splat(jb->film, sx, sy, c);
-    else a.sum = pn_rgb_add(a.sum, c);
-    if (jb->track) stats_add(&a, c);
+    else a.c.sum = pn_rgb_add(a.c.sum, c);
+    if (jb->track) stats_add(&a.st, a.c.kept, c);
   }
-  if (jb->flags) stats_level(&a);
-  if (a.n < w->n_min) w->n_min = a.n;
-  if (a.n > w->n_max) w->n_max = a.n;
-  w->n_sum += a.n;
-  if (jb->acc) jb->acc[idx] = (pixel_core){a.sum, a.n, a.kept};
-  if (jb->stats) stats_store(&a, &jb->stats[idx]);
+  if (jb->flags) stats_level(&a.st, a.c.kept);
+  if (a.c.n < w->n_min) w->n_min = a.c.n;
+  if (a.c.n > w->n_max) w->n_max = a.c.n;
+  w->n_sum += a.c.n;
+  if (jb->acc) jb->acc[idx] = a.c;
+  if (jb->stats) jb->stats[idx] = a.st;
   if (jb->film) return;
-  double inv = a.kept ? 1.0 / a.kept : 0.0;
+  double inv = a.c.kept ? 1.0 / a.c.kept : 0.0;
   float *o = &jb->out->rgba[idx * 4];
-  o[0] = (float)(a.sum.r * inv);
-  o[1] = (float)(a.sum.g * inv);
-  o[2] = (float)(a.sum.b * inv);
+  o[0] = (float)(a.c.sum.r * inv);
+  o[1] = (float)(a.c.sum.g * inv);
+  o[2] = (float)(a.c.sum.b * inv);
   o[3] = 1.0f;
 }
 
