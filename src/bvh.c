@@ -6,7 +6,6 @@
  * its triangle-mesh specialisation (leaves of up to eight triangles stored coordinate by
  * coordinate, tested all at once by a conservative eight-lane float filter, the survivors in
  * double). */
-#define _DEFAULT_SOURCE 1   /* madvise's MADV_HUGEPAGE */
 #include <float.h>
 #include <math.h>
 #include <pthread.h>
@@ -15,7 +14,6 @@
 #include "bvh.h"
 #include "mem.h"
 #if defined(__linux__)
-#include <sys/mman.h>
 #include <unistd.h>
 #endif
 #if defined(__SSE2__)
@@ -50,16 +48,8 @@ static inline float maxf(float a, float b) { return a > b ? a : b; }
  * mesh. */
 static void *alloc64(size_t bytes, bool fill) {
   bytes = (bytes + 63) / 64 * 64;
-  void *p;
-#if defined(MADV_HUGEPAGE)
-  const size_t huge = (size_t)1 << 21;
-  if (bytes >= 2 * huge) {
-    bytes = (bytes + huge - 1) / huge * huge;
-    p = aligned_alloc(huge, bytes);
-    if (p) madvise(p, bytes, MADV_HUGEPAGE);   /* advice only: failure is harmless */
-  } else
-#endif
-    p = aligned_alloc(64, bytes ? bytes : 64);
+  void *p = bytes >= ((size_t)4 << 20) ? pn_mem_huge(bytes) : NULL;
+  if (!p) p = aligned_alloc(64, bytes ? bytes : 64);
   if (p && fill && bytes >= ((size_t)1 << 18)) pn_mem_populate(p, bytes);
   return p;
 }

@@ -18,7 +18,7 @@ int pn_film_init(pn_film *film, int width, int height, const pn_filter *filter) 
 }
 
 void pn_film_free(pn_film *film) {
-  pn_mem_free(film->acc);
+  free(film->acc);
   film->acc = NULL;
 }
 

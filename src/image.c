@@ -36,7 +36,7 @@ pn_image *pn_image_new(int width, int height) {
 
 void pn_image_free(pn_image *img) {
   if (!img) return;
-  pn_mem_free(img->rgba);
+  free(img->rgba);
   free(img);
 }
 

@@ -13,12 +13,13 @@
  * elsewhere, or on failure, nothing: it is advice). */
 void pn_mem_populate(void *p, size_t bytes);
 
-/* Zeroed memory for n elements of size bytes, aligned as malloc's; from 256 KB on, mapped in
- * 2 MB-aligned transparent huge pages (Linux, where enabled; then 64-byte aligned) and
- * populated. Freed with pn_mem_free only. NULL on overflow or no memory. */
-void *pn_mem_calloc(size_t n, size_t size);
+/* Memory for at least bytes (0: NULL), 2 MB-aligned, a whole number of 2 MB pages long and
+ * marked for transparent huge pages (Linux; where they are off it is 4 KB pages), not zeroed;
+ * freed with free(). NULL where madvise has no MADV_HUGEPAGE or on no memory. */
+void *pn_mem_huge(size_t bytes);
 
-/* Free a block of pn_mem_calloc (NULL: nothing). */
-void pn_mem_free(void *p);
+/* calloc(n, size); from 256 KB on, in huge pages (pn_mem_huge) and populated. Freed with
+ * free(). NULL on overflow or no memory. */
+void *pn_mem_calloc(size_t n, size_t size);
 
 #endif

@@ -751,8 +751,8 @@ static int run(const pn_render_scene *rs, const pn_sampler *smp, const pn_render
     }
   }
   free(w);
-  pn_mem_free(jb.acc);
-  pn_mem_free(jb.stats);
+  free(jb.acc);
+  free(jb.stats);
   free(jb.flags);
   if (jb.film) pn_film_free(jb.film);
   job_destroy(&jb);

@@ -454,8 +454,8 @@ static void test_failures(void) {
   pn_image_free(img);
 }
 
-/* mem.c's blocks, small (calloc) and large (mapped, huge pages where there are any): zeroed,
- * writable to their last byte, aligned, freed; an overflowing size is refused. */
+/* mem.c's blocks, small (calloc) and large (huge pages where there are any): zeroed, even
+ * when reused, writable to their last byte, aligned, freed; an overflowing size is refused. */
 static void test_mem(void) {
   const size_t sizes[5] = {1, 1000, (size_t)1 << 18, 3u << 20, 5000001};
   for (int k = 0; k < 5; k++) {
@@ -468,10 +468,9 @@ static void test_mem(void) {
     CHECK(nonzero == 0);
     memset(p, 0xab, sizes[k]);
     CHECK(p[sizes[k] - 1] == 0xab);
-    pn_mem_free(p);
+    free(p);
   }
   CHECK(pn_mem_calloc(SIZE_MAX / 2, 4) == NULL);
-  pn_mem_free(NULL);
 }
 
 int main(void) {
