@@ -17,7 +17,8 @@
 #include <time.h>
 #include <unistd.h>
 
-pn_image *pn_image_new(int width, int height) {
+/* An image with pixels from alloc (pn_mem_calloc or pn_mem_calloc_cold). */
+static pn_image *image_new(int width, int height, void *(*alloc)(size_t, size_t)) {
   if (width < 0 || height < 0) return NULL;
   size_t n = (size_t)width * (size_t)height;
   if (width > 0 && n / (size_t)width != (size_t)height) return NULL;
@@ -26,12 +27,18 @@ pn_image *pn_image_new(int width, int height) {
   if (!img) return NULL;
   img->width = width;
   img->height = height;
-  img->rgba = pn_mem_calloc(n ? n * 4 : 1, sizeof(float));
+  img->rgba = alloc(n ? n * 4 : 1, sizeof(float));
   if (!img->rgba) {
     free(img);
     return NULL;
   }
   return img;
+}
+
+pn_image *pn_image_new(int width, int height) { return image_new(width, height, pn_mem_calloc); }
+
+pn_image *pn_image_new_cold(int width, int height) {
+  return image_new(width, height, pn_mem_calloc_cold);
 }
 
 void pn_image_free(pn_image *img) {

@@ -35,11 +35,12 @@ void *pn_mem_huge(size_t bytes) {
 #endif
 }
 
-void *pn_mem_calloc(size_t n, size_t size) {
+/* calloc(n, size), in huge pages (populated) from huge_from bytes on, else calloc's pages
+ * populated: each page of either kind is touched now rather than in a worker. */
+static void *zeroed(size_t n, size_t size, size_t huge_from) {
   if (size && n > SIZE_MAX / size) return NULL;
   size_t bytes = (n ? n : 1) * (size ? size : 1);
-  if (bytes < ((size_t)1 << 18)) return calloc(1, bytes);
-  void *p = pn_mem_huge(bytes);
+  void *p = bytes >= huge_from ? pn_mem_huge(bytes) : NULL;
   if (!p) return (p = calloc(1, bytes)) ? (pn_mem_populate(p, bytes), p) : NULL;
   /* the bytes used only: with huge pages that is the whole of each 2 MB page, without them
    * the 4 KB pages the block covers; then zeroed (the memory may be reused) */
@@ -47,3 +48,12 @@ void *pn_mem_calloc(size_t n, size_t size) {
   memset(p, 0, bytes);
   return p;
 }
+
+void *pn_mem_calloc(size_t n, size_t size) {
+  if (size && n > SIZE_MAX / size) return NULL;
+  size_t bytes = (n ? n : 1) * (size ? size : 1);
+  if (bytes < ((size_t)1 << 18)) return calloc(1, bytes);
+  return zeroed(n, size, 0);
+}
+
+void *pn_mem_calloc_cold(size_t n, size_t size) { return zeroed(n, size, HUGE_PAGE); }

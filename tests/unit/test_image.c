@@ -454,23 +454,25 @@ static void test_failures(void) {
   pn_image_free(img);
 }
 
-/* mem.c's blocks, small (calloc) and large (huge pages where there are any): zeroed, even
- * when reused, writable to their last byte, aligned, freed; an overflowing size is refused. */
+/* mem.c's blocks, small (calloc) and large (huge pages where there are any), of both kinds:
+ * zeroed, even when reused, writable to their last byte, aligned, freed; an overflowing size
+ * is refused. */
 static void test_mem(void) {
   const size_t sizes[5] = {1, 1000, (size_t)1 << 18, 3u << 20, 5000001};
-  for (int k = 0; k < 5; k++) {
-    unsigned char *p = pn_mem_calloc(sizes[k], 1);
+  for (int k = 0; k < 10; k++) {
+    unsigned char *p = (k < 5 ? pn_mem_calloc : pn_mem_calloc_cold)(sizes[k % 5], 1);
     CHECK(p != NULL);
     if (!p) continue;
     CHECK(((uintptr_t)p & 15) == 0);
     size_t nonzero = 0;
-    for (size_t i = 0; i < sizes[k]; i++) nonzero += p[i] != 0;
+    for (size_t i = 0; i < sizes[k % 5]; i++) nonzero += p[i] != 0;
     CHECK(nonzero == 0);
-    memset(p, 0xab, sizes[k]);
-    CHECK(p[sizes[k] - 1] == 0xab);
+    memset(p, 0xab, sizes[k % 5]);
+    CHECK(p[sizes[k % 5] - 1] == 0xab);
     free(p);
   }
   CHECK(pn_mem_calloc(SIZE_MAX / 2, 4) == NULL);
+  CHECK(pn_mem_calloc_cold(SIZE_MAX / 2, 4) == NULL);
 }
 
 int main(void) {
