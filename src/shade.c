@@ -331,6 +331,10 @@ static pn_rgb local_light(const pn_render_scene *rs, const surface *s, const pn_
   const pn_scene *sc = rs->scene;
   pn_rgb amb = pn_rgb_add(pn_rgb_mul(f->ambient, sc->globals.ambient_light), f->emission);
   pn_rgb col = pn_rgb_scale(pn_rgb_mul(pig, amb), att);
+  /* a finish that no light term can brighten (glass: diffuse 0, no highlights) costs no
+   * light sample and no shadow ray */
+  bool diffuse = (f->diffuse != 0.0 || f->diffuse_back > 0.0) && att > 0.0;
+  if (!diffuse && !(f->phong > 0.0) && !(f->specular > 0.0 && f->roughness > 0.0)) return col;
   uint32_t n_area = 0;   /* area lights before light i: each takes a pair of dimensions */
   for (size_t i = 0; i < sc->n_lights; i++) {
     /* DRT: the light at this sample's time, and the point of an area light it samples (a

@@ -91,28 +91,52 @@ static const char *gloss_in_map =
   "  [0 pigment { rgb 0.8 } finish { reflection 0.8 blur_reflect 0.3 }]\n"
   "  [1 pigment { rgb 0.8 } finish { reflection 0.8 blur_reflect 0.3 }] } } }\n";
 
-static void test_plain(void) {
+/* clear glass before the sky: no light term can brighten it, so no shadow ray is cast
+ * (unless the finish has highlights, which need one) */
+static const char *glass =
+  "#version 3.7;\nglobal_settings { assumed_gamma 1 }\n"
+  "camera { location <0,0,-4> look_at <0,0,0> }\n"
+  "light_source { <3,6,-4> rgb 1 }\n"
+  "sky_sphere { pigment { gradient y color_map { [0 rgb 1] [1 rgb <0.2,0.4,0.9>] } } }\n"
+  "sphere { 0, 1 pigment { rgbf <1,1,1,0.9> } interior { ior 1.5 }\n"
+  "  finish { ambient 0 diffuse 0 ";
+
+/* Render text with the default options into st; false when it cannot be loaded or fails. */
+static bool render_stats(const char *text, pn_render_stats *st) {
   pn_scene sc;
-  CHECK(load(plain, &sc) == 0);
+  if (load(text, &sc) != 0) return false;
   pn_image *im = pn_image_new(W, H);
   pn_render_opts o;
   pn_render_opts_init(&o);
   o.quiet = true;
+  bool ok = im && pn_render(&sc, &o, im, st) == PN_RENDER_OK;
+  pn_image_free(im);
+  pn_scene_free(&sc);
+  return ok;
+}
+
+static void test_unlit(void) {
+  const char *extra[2] = {"", "phong 0.5"};
+  for (int k = 0; k < 2; k++) {
+    char text[1024];
+    snprintf(text, sizeof text, "%s%s } }\n", glass, extra[k]);
+    pn_render_stats st;
+    CHECK(render_stats(text, &st));
+    CHECK(st.refracted_rays > 0);
+    CHECK(k == 0 ? st.shadow_rays == 0 : st.shadow_rays > 0);
+  }
+}
+
+static void test_plain(void) {
   pn_render_stats st;
-  CHECK(pn_render(&sc, &o, im, &st) == PN_RENDER_OK);
+  CHECK(render_stats(plain, &st));
   /* no DRT feature: one ray through each pixel centre */
   CHECK(st.camera_rays == W * H && st.spp_min == 1 && st.spp_max == 1 && st.spp_mean == 1.0);
   CHECK(st.reflected_rays > 0 && st.refracted_rays > 0 && st.shadow_rays > 0);
   CHECK(st.total_rays == st.camera_rays + st.shadow_rays + st.reflected_rays + st.refracted_rays);
   CHECK(st.nonfinite == 0 && st.bad_x == -1 && st.passes == 1);
-  pn_image_free(im);
-  pn_scene_free(&sc);
-  CHECK(load(gloss_in_map, &sc) == 0);
-  im = pn_image_new(W, H);
-  CHECK(pn_render(&sc, &o, im, &st) == PN_RENDER_OK);
+  CHECK(render_stats(gloss_in_map, &st));
   CHECK(st.spp_min == 16 && st.spp_max == 16);
-  pn_image_free(im);
-  pn_scene_free(&sc);
 }
 
 typedef struct passes {
@@ -252,6 +276,7 @@ static void test_nonfinite(void) {
 int main(void) {
   test_figures();
   test_plain();
+  test_unlit();
   test_progressive();
   test_layers();
   test_nonfinite();
