@@ -134,7 +134,7 @@ static int mean(int n, char **files, const char *out) {
   for (int i = 0; i < n; i++) {
     pn_image *img = load(files[i]);
     if (!img) return 3;
-    if (!acc) acc = pn_image_new_cold(img->width, img->height);
+    if (!acc) acc = pn_image_new(img->width, img->height);
     if (!acc || acc->width != img->width || acc->height != img->height) {
       fprintf(stderr, "drt-tool: %s: size differs\n", files[i]);
       return 3;

@@ -57,7 +57,7 @@ static void ramp(double t, double rgb[3]) {
 
 pn_image *pn_compare_heatmap(const pn_image *a, const pn_image *b) {
   if (!same_size(a, b)) return NULL;
-  pn_image *h = pn_image_new_cold(a->width, a->height);
+  pn_image *h = pn_image_new(a->width, a->height);
   if (!h) return NULL;
   size_t n = (size_t)a->width * (size_t)a->height;
   for (size_t i = 0; i < n; i++) {

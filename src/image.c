@@ -17,8 +17,7 @@
 #include <time.h>
 #include <unistd.h>
 
-/* An image with pixels from alloc (pn_mem_calloc or pn_mem_calloc_cold). */
-static pn_image *image_new(int width, int height, void *(*alloc)(size_t, size_t)) {
+pn_image *pn_image_new(int width, int height) {
   if (width < 0 || height < 0) return NULL;
   size_t n = (size_t)width * (size_t)height;
   if (width > 0 && n / (size_t)width != (size_t)height) return NULL;
@@ -27,18 +26,14 @@ static pn_image *image_new(int width, int height, void *(*alloc)(size_t, size_t)
   if (!img) return NULL;
   img->width = width;
   img->height = height;
-  img->rgba = alloc(n ? n * 4 : 1, sizeof(float));
+  /* not a huge page of its own below 2 MB (mem.h): an image is written once per pass or
+   * read, and its pages, touched here, cost the render nothing */
+  img->rgba = pn_mem_calloc_cold(n ? n * 4 : 1, sizeof(float));
   if (!img->rgba) {
     free(img);
     return NULL;
   }
   return img;
-}
-
-pn_image *pn_image_new(int width, int height) { return image_new(width, height, pn_mem_calloc); }
-
-pn_image *pn_image_new_cold(int width, int height) {
-  return image_new(width, height, pn_mem_calloc_cold);
 }
 
 void pn_image_free(pn_image *img) {

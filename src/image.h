@@ -50,9 +50,6 @@ extern const pn_writer pn_writer_exr;
 extern const pn_writer pn_writer_ppm;
 
 pn_image *pn_image_new(int width, int height);  /* zeroed; NULL on allocation failure */
-/* The same for an image the render's workers do not write (one read from a file, a copy):
- * its pixels in pn_mem_calloc_cold's memory, not in a huge page of their own. */
-pn_image *pn_image_new_cold(int width, int height);
 void pn_image_free(pn_image *img);
 
 const pn_writer *pn_image_writer(pn_format format);

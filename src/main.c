@@ -88,7 +88,7 @@ static int pass_log_open(pass_log *l, const pn_options *opt, const pn_scene *sce
     fprintf(stderr, "penumbra: cannot write '%s': %s\n", opt->error_log, strerror(errno));
     return -1;
   }
-  if (!(l->tmp = pn_image_new_cold(opt->width, opt->height))) return -1;
+  if (!(l->tmp = pn_image_new(opt->width, opt->height))) return -1;
   pn_errorlog_header(l->f);
   return 0;
 }

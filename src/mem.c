@@ -35,15 +35,16 @@ void *pn_mem_huge(size_t bytes) {
 #endif
 }
 
-/* calloc(n, size), in huge pages (populated) from huge_from bytes on, else calloc's pages
- * populated: each page of either kind is touched now rather than in a worker. */
+/* calloc(n, size), in huge pages from huge_from bytes on, else calloc's; populated and
+ * written now, so that each page's first touch is paid here and not in a worker. */
 static void *zeroed(size_t n, size_t size, size_t huge_from) {
   if (size && n > SIZE_MAX / size) return NULL;
   size_t bytes = (n ? n : 1) * (size ? size : 1);
   void *p = bytes >= huge_from ? pn_mem_huge(bytes) : NULL;
-  if (!p) return (p = calloc(1, bytes)) ? (pn_mem_populate(p, bytes), p) : NULL;
+  if (!p && !(p = calloc(1, bytes))) return NULL;
   /* the bytes used only: with huge pages that is the whole of each 2 MB page, without them
-   * the 4 KB pages the block covers; then zeroed (the memory may be reused) */
+   * the 4 KB pages the block covers; then zeroed (huge pages may be reused memory), which
+   * also touches calloc's */
   pn_mem_populate(p, bytes);
   memset(p, 0, bytes);
   return p;

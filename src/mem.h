@@ -18,17 +18,19 @@ void pn_mem_populate(void *p, size_t bytes);
  * freed with free(). NULL where madvise has no MADV_HUGEPAGE or on no memory. */
 void *pn_mem_huge(size_t bytes);
 
-/* calloc(n, size) for an array the render's workers touch on every pass (accumulators, the
- * film, the output image): from 256 KB on, in huge pages (pn_mem_huge) and populated. Freed
- * with free(). NULL on overflow or no memory. */
+/* calloc(n, size) for the render's own arrays (accumulators, the film), allocated once its
+ * clock runs: from 256 KB on, in huge pages (pn_mem_huge), populated. Freed with free().
+ * NULL on overflow or no memory. */
 void *pn_mem_calloc(size_t n, size_t size);
 
-/* The same for an array touched a few times (an image read from a file, the error log's
- * copy of the output): huge pages only from 2 MB, which the array fills; below, calloc's
- * pages, populated. Only the few huge pages a process freed last come cheap: each further
- * one costs 3.5 ms at its first touch here (2 MB of memory new to the hypervisor), so a
- * render's accumulator, the fourth huge page after the output, the reference and the log's
- * copy, made 4 of 15 first passes 7-8 ms instead of 3.8-3.9 ms (dof, 160x120, 1 spp). */
+/* The same for an array allocated before the render (images: the output, a reference, a
+ * texture): huge pages only from 2 MB, which it fills; below, calloc's pages, populated and
+ * written here, so that the render's first touches cost nothing (the hypervisor's cost of a
+ * page is paid once per process, whichever thread touches it). Only the few huge pages a
+ * process takes first come cheap here; a further one costs 3.5-5 ms at its first touch (2 MB
+ * new to the hypervisor). With every image in a huge page of its own, a render's accumulator
+ * was the fourth and made 4 of 15 first passes 7-8 ms instead of 3.8-3.9 ms (dof, 160x120,
+ * 1 spp, 2 threads); now it is the first. */
 void *pn_mem_calloc_cold(size_t n, size_t size);
 
 #endif

@@ -117,7 +117,7 @@ static int decode_png(png_rjob *job, FILE *fp, double gamma) {
     snprintf(job->msg, sizeof job->msg, "unsupported PNG layout");
     return -1;
   }
-  job->img = pn_image_new_cold((int)w, (int)h);
+  job->img = pn_image_new((int)w, (int)h);
   job->pixels = malloc(rowbytes * h);
   job->rows = malloc(h * sizeof *job->rows);
   if (!job->img || !job->pixels || !job->rows) {
@@ -213,7 +213,7 @@ static pn_image *read_ppm(FILE *fp, double gamma, char *why, size_t whylen) {
     snprintf(why, whylen, "bad PPM header");
     return NULL;
   }
-  pn_image *img = pn_image_new_cold((int)w, (int)h);
+  pn_image *img = pn_image_new((int)w, (int)h);
   float *lut = make_lut((unsigned)maxval, gamma);
   if (!img || !lut) {
     pn_image_free(img);
@@ -455,7 +455,7 @@ static exr_result_t exr_load(exr_context_t ctx, pn_image **out, char *why, size_
     snprintf(why, whylen, "unsupported OpenEXR data window");
     return EXR_ERR_FEATURE_NOT_IMPLEMENTED;
   }
-  pn_image *img = pn_image_new_cold((int)w, (int)h);
+  pn_image *img = pn_image_new((int)w, (int)h);
   if (!img) return EXR_ERR_OUT_OF_MEMORY;
   size_t n = (size_t)w * (size_t)h;
   for (size_t i = 0; i < n; i++) img->rgba[i * 4 + 3] = 1.0f; /* for files without A */
