@@ -23,7 +23,7 @@ FRONT = \
 
 # --- scene entities
 CORE = src/vec.h src/xform.c src/xform.h src/color.h src/scene.c src/scene.h src/scene_dump.c \
-	src/mem.c src/mem.h
+	src/mem.c src/mem.h src/pool.c src/pool.h
 
 # --- geometry and acceleration (issue 4): shapes, CSG, BVH, ray queries
 GEOM = \

@@ -1,15 +1,14 @@
-/* render.c — the tile scheduler: a pthreads pool taking tiles from a shared counter; each
- * pixel takes its camera samples (fixed or adaptive, each one point in every dimension: pixel,
- * lens, time, then per bounce lights and gloss), averaged or splatted through the pixel filter
- * into the film; the main thread drives the progress display. Also the sampling plan: how
- * many samples the options and the scene's effects ask for. */
+/* render.c — the tile scheduler: a pool of threads (pool.h) taking tiles from a shared
+ * counter, the main thread among them and drawing the progress display between its tiles;
+ * each pixel takes its camera samples (fixed or adaptive, each one point in every dimension:
+ * pixel, lens, time, then per bounce lights and gloss), averaged or splatted through the
+ * pixel filter into the film. Also the sampling plan: how many samples the options and the
+ * scene's effects ask for. */
 #include <float.h>
 #include <math.h>
-#include <pthread.h>
 #include <stdatomic.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 #include <unistd.h>
 #include "camera.h"
 #include "film.h"
@@ -17,6 +16,7 @@
 #include "light_sample.h"
 #include "mem.h"
 #include "motion.h"
+#include "pool.h"
 #include "progress.h"
 #include "render.h"
 #include "sampler.h"
@@ -65,9 +65,9 @@ typedef struct job {
   int tile, tiles_x, n_tiles;
   atomic_int next_tile;            /* the queue: index of the next tile to take */
   atomic_uint_fast64_t pixels_done;
-  pthread_mutex_t mu;              /* guards running, with cv */
-  pthread_cond_t cv;               /* signalled when a worker finishes */
-  int running;                     /* workers not yet finished */
+  struct worker *workers;          /* one per thread of the pool; [0] the main thread's */
+  int n_workers;
+  pn_progress *prog;               /* redrawn by worker 0 between its tiles */
 } job;
 
 /* Each worker on cache lines of its own: its counters change at every ray and sample, and a
@@ -77,7 +77,6 @@ typedef struct job {
 #define WORKER_ALIGN 64
 typedef struct worker {
   _Alignas(WORKER_ALIGN) job *job;
-  pthread_t thread;
   pn_shade_ctx ctx;                /* this worker's counters: touched by it alone */
   atomic_uint_fast64_t rays_seen;  /* its ray count, published once per tile for progress */
   uint64_t nonfinite;              /* NaN or infinite samples dropped */
@@ -443,9 +442,17 @@ static void render_tile(job *jb, worker *w, int index) {
                             memory_order_relaxed);
 }
 
-static void *worker_main(void *arg) {
-  worker *w = arg;
-  job *jb = w->job;
+static uint64_t rays_so_far(const worker *w, int n) {
+  uint64_t r = 0;
+  for (int i = 0; i < n; i++) r += atomic_load_explicit(&w[i].rays_seen, memory_order_relaxed);
+  return r;
+}
+
+/* Worker i's part of a round (pn_pool_fn): tiles from the queue until it is empty; worker 0,
+ * the main thread, redraws the progress display between its tiles. */
+static void round_work(void *arg, int i) {
+  job *jb = arg;
+  worker *w = &jb->workers[i];
   for (;;) {
     int t = atomic_fetch_add_explicit(&jb->next_tile, 1, memory_order_relaxed);
     if (t >= jb->n_tiles) break;
@@ -454,36 +461,10 @@ static void *worker_main(void *arg) {
     atomic_store_explicit(&w->rays_seen, rs->camera_rays + rs->shadow_rays + rs->reflected_rays +
                                              rs->refracted_rays,
                           memory_order_relaxed);
+    if (i == 0)
+      pn_progress_update(jb->prog, atomic_load(&jb->pixels_done),
+                         rays_so_far(jb->workers, jb->n_workers));
   }
-  pthread_mutex_lock(&jb->mu);
-  jb->running--;
-  pthread_cond_signal(&jb->cv);
-  pthread_mutex_unlock(&jb->mu);
-  return NULL;
-}
-
-static uint64_t rays_so_far(worker *w, int n) {
-  uint64_t r = 0;
-  for (int i = 0; i < n; i++) r += atomic_load_explicit(&w[i].rays_seen, memory_order_relaxed);
-  return r;
-}
-
-/* Wait for the workers, redrawing the progress display in between. */
-static void wait_workers(job *jb, worker *w, int n, pn_progress *prog) {
-  pthread_mutex_lock(&jb->mu);
-  while (jb->running > 0) {
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    ts.tv_nsec += 200 * 1000000L;
-    if (ts.tv_nsec >= 1000000000L) { ts.tv_sec++; ts.tv_nsec -= 1000000000L; }
-    pthread_cond_timedwait(&jb->cv, &jb->mu, &ts);
-    if (jb->running == 0) break;
-    pthread_mutex_unlock(&jb->mu);
-    pn_progress_update(prog, atomic_load(&jb->pixels_done), rays_so_far(w, n));
-    pthread_mutex_lock(&jb->mu);
-  }
-  pthread_mutex_unlock(&jb->mu);
-  for (int i = 0; i < n; i++) pthread_join(w[i].thread, NULL);
 }
 
 static int thread_count(const pn_render_opts *o, int n_tiles) {
@@ -495,8 +476,8 @@ static int thread_count(const pn_render_opts *o, int n_tiles) {
   return (int)n;
 }
 
-static int job_init(job *jb, const pn_render_scene *rs, const pn_sampler *smp, pn_image *out,
-                    int tile) {
+static void job_init(job *jb, const pn_render_scene *rs, const pn_sampler *smp, pn_image *out,
+                     int tile) {
   memset(jb, 0, sizeof *jb);
   jb->rs = rs;
   jb->sampler = smp;
@@ -507,41 +488,19 @@ static int job_init(job *jb, const pn_render_scene *rs, const pn_sampler *smp, p
   pn_camera_setup(&jb->cam, &rs->scene->camera, out->width, out->height);
   atomic_init(&jb->next_tile, 0);
   atomic_init(&jb->pixels_done, 0);
-  pthread_condattr_t ca;
-  if (pthread_condattr_init(&ca) != 0) return -1;
-  pthread_condattr_setclock(&ca, CLOCK_MONOTONIC);
-  int err = pthread_cond_init(&jb->cv, &ca);
-  pthread_condattr_destroy(&ca);
-  if (err != 0) return -1;
-  if (pthread_mutex_init(&jb->mu, NULL) != 0) {
-    pthread_cond_destroy(&jb->cv);
-    return -1;
-  }
-  return 0;
 }
 
-static void job_destroy(job *jb) {
-  pthread_cond_destroy(&jb->cv);
-  pthread_mutex_destroy(&jb->mu);
-}
-
-/* Start up to n workers for one pass; returns how many started. */
-static int start_workers(job *jb, worker *w, int n) {
-  int started = 0;
-  atomic_init(&jb->next_tile, 0);
-  pthread_mutex_lock(&jb->mu);
-  for (int i = 0; i < n; i++) {
-    w[i].job = jb;
-    w[i].ctx.sampler = jb->sampler;
-    w[i].n_min = UINT32_MAX;
-    w[i].n_max = 0;
-    w[i].n_sum = 0;
-    if (pthread_create(&w[i].thread, NULL, worker_main, &w[i]) != 0) break;
-    started++;
-    jb->running++;
+/* Ready the workers and the queue for one round. */
+static void round_begin(job *jb) {
+  atomic_store(&jb->next_tile, 0);
+  for (int i = 0; i < jb->n_workers; i++) {
+    worker *w = &jb->workers[i];
+    w->job = jb;
+    w->ctx.sampler = jb->sampler;
+    w->n_min = UINT32_MAX;
+    w->n_max = 0;
+    w->n_sum = 0;
   }
-  pthread_mutex_unlock(&jb->mu);
-  return started;
 }
 
 static void fill_stats(pn_render_stats *st, const worker *w, int n, const job *jb,
@@ -629,8 +588,8 @@ static void recount(const job *jb, worker *w, int n) {
 /* One pass: every pixel to jb->pass_end samples; adaptive sampling in rounds of 2^k samples
  * (from the first power of two at or above the minimum), each visiting the pixels that are
  * not yet converged or have a neighbour that is not, so that every pixel ends on a whole
- * stratified prefix of its sequence. Returns the workers that ran (0: none started). */
-static int run_rounds(job *jb, worker *w, int n, pn_progress *prog) {
+ * stratified prefix of its sequence. */
+static void run_rounds(job *jb, pn_pool *pool) {
   uint32_t level = 1;
   jb->level = 0;
   while (level < jb->plan.min_spp && level < (1u << 31)) level <<= 1;
@@ -638,24 +597,22 @@ static int run_rounds(job *jb, worker *w, int n, pn_progress *prog) {
   for (;;) {
     jb->first_round = jb->level == 0;
     jb->level = level < jb->pass_end ? level : jb->pass_end;
-    n = start_workers(jb, w, n);
-    if (n == 0) return 0;
-    wait_workers(jb, w, n, prog);
-    if (!jb->flags) return n;
+    round_begin(jb);
+    pn_pool_run(pool, round_work, jb);
+    if (!jb->flags) return;
     if (jb->level >= jb->pass_end || mark_active(jb) == 0) break;
     level <<= 1;
   }
-  recount(jb, w, n);
-  return n;
+  recount(jb, jb->workers, jb->n_workers);
 }
 
 /* The passes: each brings every pixel to its count, then resolves and reports. */
-static int run_passes(job *jb, worker *w, int n, const pn_render_opts *o, pn_progress *prog,
-                      double start, int *passes) {
+static int run_passes(job *jb, pn_pool *pool, const pn_render_opts *o, double start,
+                      int *passes) {
   const bool restart = o->progressive && strcmp(jb->plan.sampler, "stratified") == 0;
   const pn_sampler *base = jb->sampler;
+  const worker *w = jb->workers;
   double callbacks = 0.0;
-  int started = n;
   for (int i = 0;; i++) {
     uint32_t end = pass_count(o, jb->plan.max_spp, i);
     pn_sampler *own = NULL;
@@ -667,17 +624,16 @@ static int run_passes(job *jb, worker *w, int n, const pn_render_opts *o, pn_pro
       job_clear(jb);
     }
     jb->pass_end = end;
-    started = run_rounds(jb, w, started, prog);
+    run_rounds(jb, pool);
     jb->sampler = base;
     pn_sampler_free(own);
-    if (started == 0) return PN_RENDER_ETHREAD;
     *passes = i + 1;
     if (jb->film) pn_film_resolve(jb->film, jb->out);
     if (o->on_pass) {
       double now = pn_progress_now();
       uint64_t sum = 0;
       uint32_t most = 0;
-      for (int k = 0; k < started; k++) {
+      for (int k = 0; k < jb->n_workers; k++) {
         sum += w[k].n_sum;
         if (w[k].n_max > most) most = w[k].n_max;
       }
@@ -689,7 +645,7 @@ static int run_passes(job *jb, worker *w, int n, const pn_render_opts *o, pn_pro
     }
     if (end >= jb->plan.max_spp) break;
   }
-  return started;
+  return PN_RENDER_OK;
 }
 
 static int count_passes(const pn_render_opts *o, uint32_t max) {
@@ -703,7 +659,10 @@ static int run(const pn_render_scene *rs, const pn_sampler *smp, const pn_render
                const pn_render_opts *o, pn_image *out, pn_render_stats *stats, double start) {
   job jb;
   int tile = o->tile_size > 0 ? o->tile_size : DEFAULT_TILE;
-  if (job_init(&jb, rs, smp, out, tile) != 0) return PN_RENDER_ENOMEM;
+  job_init(&jb, rs, smp, out, tile);
+  /* the threads first: they start while the arrays below are made */
+  pn_pool *pool = pn_pool_new(thread_count(o, jb.n_tiles));
+  int n = pool ? pn_pool_size(pool) : 0;
   jb.plan = *plan;
   jb.adaptive = plan->min_spp < plan->max_spp && !o->progressive;
   jb.track = jb.adaptive || o->var_layer;
@@ -721,9 +680,10 @@ static int run(const pn_render_scene *rs, const pn_sampler *smp, const pn_render
     film_ok = pn_film_init(&film, out->width, out->height, &filter) == 0;
     if (film_ok) jb.film = &film;
   }
-  int n = thread_count(o, jb.n_tiles);
-  worker *w = aligned_alloc(WORKER_ALIGN, (size_t)n * sizeof *w);   /* (sizeof: whole lines) */
+  worker *w = n ? aligned_alloc(WORKER_ALIGN, (size_t)n * sizeof *w) : NULL;   /* whole lines */
   if (w) memset(w, 0, (size_t)n * sizeof *w);
+  jb.workers = w;
+  jb.n_workers = n;
   int rc = PN_RENDER_ENOMEM;
   if (w && film_ok && (jb.acc || !(o->progressive || o->spp_layer || o->var_layer)) &&
       (jb.stats || !jb.track) &&
@@ -736,26 +696,24 @@ static int run(const pn_render_scene *rs, const pn_sampler *smp, const pn_render
     pn_progress prog;
     pn_progress_begin(&prog, o->progress, o->quiet,
                       (uint64_t)pixels * (uint64_t)count_passes(o, plan->max_spp));
-    int started = run_passes(&jb, w, n, o, &prog, start, &passes);
-    if (started > 0) {
+    jb.prog = &prog;
+    rc = run_passes(&jb, pool, o, start, &passes);
+    if (rc == PN_RENDER_OK) {
       fill_layers(&jb, o);
       double seconds = pn_progress_now() - start;
-      pn_progress_end(&prog, atomic_load(&jb.pixels_done), rays_so_far(w, started));
+      pn_progress_end(&prog, atomic_load(&jb.pixels_done), rays_so_far(w, n));
       if (stats) {
-        fill_stats(stats, w, started, &jb, seconds);
+        fill_stats(stats, w, n, &jb, seconds);
         stats->passes = passes;
       }
-      rc = PN_RENDER_OK;
-    } else {
-      rc = started;
     }
   }
+  pn_pool_free(pool);
   free(w);
   free(jb.acc);
   free(jb.stats);
   free(jb.flags);
   if (jb.film) pn_film_free(jb.film);
-  job_destroy(&jb);
   return rc;
 }
 
@@ -794,7 +752,6 @@ const char *pn_render_strerror(int err) {
   case PN_RENDER_OK: return "success";
   case PN_RENDER_ENOMEM: return "out of memory";
   case PN_RENDER_ESAMPLER: return "unknown sampler";
-  case PN_RENDER_ETHREAD: return "cannot start a worker thread";
   case PN_RENDER_EARG: return "bad render arguments";
   case PN_RENDER_EFILTER: return "unknown pixel filter";
   }

@@ -1,5 +1,6 @@
-/* render.h — rendering a scene into an image: tiles handed to a pthreads pool, one
- * deterministic sampler, progress on stderr, final statistics.
+/* render.h — rendering a scene into an image: tiles handed to a pool of threads, the
+ * caller's among them (a thread that cannot be started leaves fewer), one deterministic
+ * sampler, progress on stderr, final statistics.
  *
  * The result is bit-identical for any thread count and tile size: every pixel is a pure
  * function of the scene, the sampler and its coordinates.
@@ -16,7 +17,7 @@
 struct pn_render_pass;
 
 typedef struct pn_render_opts {
-  int threads;            /* worker threads; 0 = one per online CPU */
+  int threads;            /* threads, the caller's included; 0 = one per online CPU */
   int tile_size;          /* edge of the square tiles in pixels; 0 = 32 */
   const char *sampler;    /* "center", "random", "stratified", "sobol"; NULL = the scene's
                              global_settings sampler, else sobol when sampling, else center */
@@ -90,7 +91,7 @@ typedef struct pn_render_stats {
   int bad_x, bad_y;         /* the first such sample's pixel (row-major order), -1 if none */
   uint32_t bad_sample;      /* and its sample index */
   int passes;               /* progressive passes run (1 without --progressive) */
-  int threads;              /* worker threads used */
+  int threads;              /* threads that worked, the caller's included */
   int tiles;                /* tiles the image was split into */
 } pn_render_stats;
 
@@ -99,7 +100,6 @@ enum {
   PN_RENDER_OK = 0,
   PN_RENDER_ENOMEM = -1,    /* out of memory */
   PN_RENDER_ESAMPLER = -2,  /* unknown sampler name */
-  PN_RENDER_ETHREAD = -3,   /* no worker thread could be started */
   PN_RENDER_EARG = -4,      /* bad arguments (no image, size 0...) */
   PN_RENDER_EFILTER = -5    /* unknown pixel filter */
 };

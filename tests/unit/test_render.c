@@ -1,14 +1,16 @@
 /* test_render.c — renderer tests on scenes built by hand (no parser): ray-shape intersection
  * (hits, misses, grazing rays, rays from inside, normals, inside tests, transformed instances),
- * pigments, the camera, shading values, and images that are byte-identical for any thread
- * count and tile size. */
+ * pigments, the camera, shading values, images that are byte-identical for any thread count
+ * and tile size, and the pool of threads that renders them. */
 #define _POSIX_C_SOURCE 200809L
 
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 #include "camera.h"
 #include "check.h"
+#include "pool.h"
 #include "progress.h"
 #include "render.h"
 #include "scene.h"
@@ -516,6 +518,46 @@ static void test_dump(void) {
   pn_scene_free(&s);
 }
 
+/* ---- the pool (pool.h) */
+
+#define POOL_MAX 4
+typedef struct pool_check {
+  int round;             /* the round being run (set by the caller before it starts) */
+  int ran[POOL_MAX];     /* the last round each worker ran (written by that worker alone) */
+  int late[POOL_MAX];    /* rounds a worker began without having run the one before */
+  int beyond;            /* a worker numbered outside the pool (caller's count) */
+} pool_check;
+
+static void pool_round(void *arg, int i) {
+  pool_check *c = arg;
+  if (i < 0 || i >= POOL_MAX) { c->beyond++; return; }
+  if (c->ran[i] != c->round - 1) c->late[i]++;
+  c->ran[i] = c->round;
+}
+
+/* Every worker runs every round once and in order, with the rounds close together (helpers
+ * spinning) and 10 ms apart (helpers asleep, past the spin); a pool of one is the caller. */
+static void test_pool(void) {
+  for (int size = 1; size <= POOL_MAX; size++) {
+    pn_pool *p = pn_pool_new(size);
+    CHECK(p != NULL);
+    if (!p) continue;
+    CHECK(pn_pool_size(p) == size);   /* (threads start here) */
+    pool_check c;
+    memset(&c, 0, sizeof c);
+    for (int r = 1; r <= 40; r++) {
+      c.round = r;
+      pn_pool_run(p, pool_round, &c);
+      if (r % 10 == 0) nanosleep(&(struct timespec){0, 10 * 1000000L}, NULL);
+    }
+    pn_pool_free(p);
+    CHECK(c.beyond == 0);
+    for (int i = 0; i < size; i++) CHECK(c.ran[i] == 40 && c.late[i] == 0);
+    for (int i = size; i < POOL_MAX; i++) CHECK(c.ran[i] == 0);
+  }
+  pn_pool_free(NULL);
+}
+
 int main(void) {
   test_sphere();
   test_plane();
@@ -526,6 +568,7 @@ int main(void) {
   test_sphere_image();
   test_shadow();
   test_deterministic();
+  test_pool();
   test_errors();
   test_dump();
   free_pool();
