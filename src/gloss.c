@@ -19,15 +19,16 @@ static double marginal(double x, double h, double sh, double *dfdx) {
   return x * a1 + h * asinh(x / sh) - atan(x * h / sqrt(1.0 + x * x + h * h));
 }
 
-/* x in [-h, h] with F(x, h) = target (F increasing in x), by safeguarded Newton; ash =
- * asinh(h). The start: F(x, h) ≈ asinh(h) asinh(x), since ∂F/∂x ≈ asinh(h) / √(1 + x²) for
- * small h. A Newton step s leaves an error of about M s², M = max|F''| / (2 min F') ≤ 1.5 for
- * any h (≈ h/2 for small h), so after a Newton step under 1e-8 h the error is below 2e-16 h
- * and no evaluation is spent to confirm it. Evaluations of F per inversion: 1.9 at blur 0.2,
- * 2.8 at 2, 5.2 at 50 (3.2, 7.3, 14 when a step under 1e-15 was required and confirmed).
- * An exact root (g = 0) ends it: it used to fail the bracket test and be bisected away. */
-static double invert_marginal(double h, double ash, double target) {
-  double lo = -h, hi = h, x = sinh(target / fmax(ash, 1e-300)), sh = sqrt(1.0 + h * h);
+/* x in [-h, h] with F(x, h) = target (F increasing in x), by safeguarded Newton from x0. A
+ * Newton step s leaves an error of about M s², M = max|F''| / (2 min F') <= 1.5 for any h (about
+ * h/2 for small h), so after a step under 1e-8 h the error is below 2e-16 h and no evaluation
+ * is spent to confirm it. Evaluations of F per inversion from the closed-form guess: 1.9 at
+ * blur 0.2, 2.8 at 2, 5.2 at 50 (3.2, 7.3, 14 when a step under 1e-15 was required and
+ * confirmed); from a lobe's table 1.0 at blur 0.2 and at 2, 1.4 at 50 (1.0 for both guesses
+ * at 0.02 and below). An exact root (g = 0) ends it: it used to fail the bracket test and be
+ * bisected away. */
+static double invert_marginal(double h, double sh, double target, double x0) {
+  double lo = -h, hi = h, x = x0;
   if (!(x > lo && x < hi)) x = 0.0;
   for (int i = 0; i < NEWTON_STEPS; i++) {
     double d, g = marginal(x, h, sh, &d) - target;
@@ -42,27 +43,65 @@ static double invert_marginal(double h, double ash, double target) {
   return x;
 }
 
-/* The constants of the last side sampled on this thread (a scene has few blur values, and
- * each costs four transcendental functions): half side, F(h, h), asinh(h). */
-static _Thread_local struct { double h, total, ash; } lobe = {-1.0, 0.0, 0.0};
+/* The closed-form guess: F(x, h) ≈ asinh(h) asinh(x), since ∂F/∂x ≈ asinh(h) / √(1 + x²) for
+ * small h; ash = asinh(h). */
+static double guess(double ash, double target) { return sinh(target / fmax(ash, 1e-300)); }
 
-void pn_gloss_square(double a, double u, double v, double *x, double *y) {
+/* The table's guess: the cubic through the two nearest x_k with their slopes (F is odd). */
+static double table_guess(const pn_gloss_lobe *l, double target) {
+  double t = fabs(target) / l->total * PN_GLOSS_STEPS;
+  int k = t < PN_GLOSS_STEPS ? (int)t : PN_GLOSS_STEPS - 1;
+  double f = t - k, f2 = f * f, f3 = f2 * f;
+  double x = (2 * f3 - 3 * f2 + 1) * l->x[k] + (f3 - 2 * f2 + f) * l->dx[k] +
+             (-2 * f3 + 3 * f2) * l->x[k + 1] + (f3 - f2) * l->dx[k + 1];
+  return target < 0.0 ? -x : x;
+}
+
+void pn_gloss_lobe_make(pn_gloss_lobe *l, double a) {
+  l->a = a;
+  l->h = 0.5 * a;
+  l->total = pn_gloss_F(l->h, l->h);
+  l->ash = asinh(l->h);
+  l->sh = sqrt(1.0 + l->h * l->h);
+  for (int k = 0; k <= PN_GLOSS_STEPS; k++) {
+    double target = l->total * k / PN_GLOSS_STEPS, d;
+    double x = k == PN_GLOSS_STEPS ? l->h
+                                   : invert_marginal(l->h, l->sh, target, guess(l->ash, target));
+    marginal(x, l->h, l->sh, &d);
+    l->x[k] = x;
+    l->dx[k] = l->total / (PN_GLOSS_STEPS * d);
+  }
+}
+
+/* The constants of the last side sampled on this thread without a lobe (a scene has few
+ * blur values, and each costs four transcendental functions): half side, F(h, h), asinh(h). */
+static _Thread_local struct { double h, total, ash; } last = {-1.0, 0.0, 0.0};
+
+void pn_gloss_square(double a, const pn_gloss_lobe *lobe, double u, double v, double *x,
+                     double *y) {
   double h = 0.5 * a;
   if (!(h > 0.0)) {
     *x = *y = 0.0;
     return;
   }
-  if (lobe.h != h) {
-    lobe.h = h;
-    lobe.total = pn_gloss_F(h, h);
-    lobe.ash = asinh(h);
+  if (lobe) {
+    double target = (2.0 * u - 1.0) * lobe->total;
+    *x = invert_marginal(h, lobe->sh, target, table_guess(lobe, target));
+  } else {
+    if (last.h != h) {
+      last.h = h;
+      last.total = pn_gloss_F(h, h);
+      last.ash = asinh(h);
+    }
+    double target = (2.0 * u - 1.0) * last.total;
+    *x = invert_marginal(h, sqrt(1.0 + h * h), target, guess(last.ash, target));
   }
-  *x = invert_marginal(h, lobe.ash, (2.0 * u - 1.0) * lobe.total);
   double c = sqrt(1.0 + *x * *x);
   *y = c * sinh((2.0 * v - 1.0) * asinh(h / c));
 }
 
-pn_vec3 pn_gloss_dir(pn_vec3 dir, pn_vec3 side, double a, double u, double v) {
+pn_vec3 pn_gloss_dir(pn_vec3 dir, pn_vec3 side, double a, const pn_gloss_lobe *lobe, double u,
+                     double v) {
   if (!(a > 0.0)) return dir;
   /* an orthonormal basis about dir (Duff et al. 2017) */
   double sg = dir.z >= 0.0 ? 1.0 : -1.0;
@@ -70,7 +109,7 @@ pn_vec3 pn_gloss_dir(pn_vec3 dir, pn_vec3 side, double a, double u, double v) {
   pn_vec3 U = pn_v3(1.0 + sg * dir.x * dir.x * k, sg * b, -sg * dir.x);
   pn_vec3 V = pn_v3(b, sg + dir.y * dir.y * k, -dir.y);
   double x, y;
-  pn_gloss_square(a, u, v, &x, &y);
+  pn_gloss_square(a, lobe, u, v, &x, &y);
   pn_vec3 d = pn_v3_norm(pn_v3_madd(pn_v3_madd(dir, U, x), V, y));
   double s = pn_v3_dot(d, side);
   if (s < 0.0) d = pn_v3_norm(pn_v3_madd(d, side, -2.0 * s));

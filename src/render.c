@@ -13,6 +13,7 @@
 #include "camera.h"
 #include "film.h"
 #include "filter.h"
+#include "gloss.h"
 #include "light_sample.h"
 #include "mem.h"
 #include "motion.h"
@@ -90,34 +91,75 @@ typedef struct worker {
 #define EFFECT_SAMPLES 16     /* samples for an effect that names no count of its own */
 #define DEFAULT_MIN_SPP 4
 
+/* The distinct sides of glossy finishes met (grown as they are; failed: out of memory). */
+typedef struct side_set {
+  double *v;
+  size_t n, cap;
+  bool failed;
+} side_set;
+
+static void side_add(side_set *set, double a) {
+  if (!set || !(a > 0.0)) return;
+  for (size_t i = 0; i < set->n; i++)
+    if (set->v[i] == a) return;
+  if (set->n == set->cap) {
+    size_t cap = set->cap ? 2 * set->cap : 8;
+    double *v = realloc(set->v, cap * sizeof *v);
+    if (!v) { set->failed = true; return; }
+    set->v = v;
+    set->cap = cap;
+  }
+  set->v[set->n++] = a;
+}
+
 /* The glossy finishes of a texture, its layers and the textures of its texture_map: bit 0
- * blur_reflect, bit 1 blur_refract. */
-static unsigned texture_gloss(const pn_texture *t, int depth) {
+ * blur_reflect, bit 1 blur_refract; their sides into set (NULL: not wanted). */
+static unsigned texture_gloss(const pn_texture *t, int depth, side_set *set) {
   unsigned g = 0;
   for (; t && depth < 64; t = t->layer) {
     if (t->finish && t->finish->blur_reflect > 0.0) g |= 1u;
     if (t->finish && t->finish->blur_refract > 0.0) g |= 2u;
+    if (t->finish) {
+      side_add(set, t->finish->blur_reflect);
+      side_add(set, t->finish->blur_refract);
+    }
     const pn_map *m = !t->map ? NULL : t->map->color_map ? t->map->color_map : t->map->pigment_map;
-    for (int i = 0; m && i < m->n; i++) g |= texture_gloss(m->entries[i].texture, depth + 1);
+    for (int i = 0; m && i < m->n; i++) g |= texture_gloss(m->entries[i].texture, depth + 1, set);
   }
   return g;
 }
 
 /* The glossy finishes of an object's texture and its mesh's texture list. */
-static unsigned own_gloss(const pn_object *o) {
-  unsigned g = texture_gloss(o->texture, 0);
+static unsigned own_gloss(const pn_object *o, side_set *set) {
+  unsigned g = texture_gloss(o->texture, 0, set);
   for (size_t k = 0; o->mesh && k < o->mesh->n_textures; k++)
-    g |= texture_gloss(o->mesh->textures[k], 0);
+    g |= texture_gloss(o->mesh->textures[k], 0, set);
   return g;
 }
 
 /* The glossy finishes of objects and their children. */
-static unsigned object_gloss(pn_object *const *objs, size_t n, int depth) {
+static unsigned object_gloss(pn_object *const *objs, size_t n, int depth, side_set *set) {
   unsigned g = 0;
   for (size_t i = 0; i < n && depth < 64; i++)
-    g |= own_gloss(objs[i]) |
-         object_gloss(objs[i]->children, (size_t)objs[i]->n_children, depth + 1);
+    g |= own_gloss(objs[i], set) |
+         object_gloss(objs[i]->children, (size_t)objs[i]->n_children, depth + 1, set);
   return g;
+}
+
+static int side_cmp(const void *a, const void *b) {
+  double x = *(const double *)a, y = *(const double *)b;
+  return (x > y) - (x < y);
+}
+
+/* A lobe (gloss.h) for each side in set, by increasing side, into *n; NULL (and 0) when there
+ * are none or memory ran out, and gloss is sampled without. Frees set's array. */
+static pn_gloss_lobe *make_lobes(side_set *set, size_t *n) {
+  pn_gloss_lobe *lobes = set->n && !set->failed ? malloc(set->n * sizeof *lobes) : NULL;
+  *n = lobes ? set->n : 0;
+  if (lobes) qsort(set->v, set->n, sizeof *set->v, side_cmp);
+  for (size_t i = 0; i < *n; i++) pn_gloss_lobe_make(&lobes[i], set->v[i]);
+  free(set->v);
+  return lobes;
 }
 
 /* Samples the objects' effects need: motion, glossy finishes (0: none). */
@@ -125,7 +167,7 @@ static uint32_t object_effects(pn_object *const *objs, size_t n, int depth) {
   uint32_t need = 0;
   for (size_t i = 0; i < n && depth < 64; i++) {
     const pn_object *o = objs[i];
-    if (!pn_motion_is_static(o->motion) || own_gloss(o) != 0) need = EFFECT_SAMPLES;
+    if (!pn_motion_is_static(o->motion) || own_gloss(o, NULL) != 0) need = EFFECT_SAMPLES;
     if (o->light && pn_light_is_area(o->light)) {
       uint32_t k = (uint32_t)(o->light->size1 > 0 ? o->light->size1 : 1) *
                    (uint32_t)(o->light->size2 > 0 ? o->light->size2 : 1);
@@ -155,11 +197,12 @@ static bool scene_moves(const pn_scene *sc) {
 }
 
 /* The sampler's dimensions for the effects this scene uses, and none for the rest: no time
- * where nothing moves, no lens without focal blur, no pair for a point light. */
-static pn_sampler_layout scene_layout(const pn_scene *sc) {
+ * where nothing moves, no lens without focal blur, no pair for a point light; the sides of
+ * its glossy finishes into sides. */
+static pn_sampler_layout scene_layout(const pn_scene *sc, side_set *sides) {
   uint32_t n_area = 0;
   for (size_t i = 0; i < sc->n_lights; i++) n_area += pn_light_is_area(sc->lights[i]);
-  unsigned g = object_gloss(sc->objects, sc->n_objects, 0);
+  unsigned g = object_gloss(sc->objects, sc->n_objects, 0, sides);
   return pn_sampler_layout_make(sc->camera.aperture > 0.0, scene_moves(sc), n_area, g & 1u,
                                 (g & 2u) != 0);
 }
@@ -735,13 +778,18 @@ int pn_render(const pn_scene *scene, const pn_render_opts *opts, pn_image *out,
   pn_sampler *smp = pn_sampler_new(plan.sampler, plan.max_spp, opts->seed);
   if (!smp) return PN_RENDER_ESAMPLER;   /* (or no memory for a few bytes) */
   if (smp->spp < plan.max_spp) plan.min_spp = plan.max_spp = smp->spp;
-  smp->layout = scene_layout(scene);
+  side_set sides = {NULL, 0, 0, false};
+  smp->layout = scene_layout(scene, &sides);
   pn_render_scene rs;
   if (pn_render_scene_init(&rs, scene) != 0) {
+    free(sides.v);
     pn_sampler_free(smp);
     return PN_RENDER_ENOMEM;
   }
+  pn_gloss_lobe *lobes = make_lobes(&sides, &rs.n_lobes);
+  rs.lobes = lobes;
   int err = run(&rs, smp, &plan, opts, out, stats, start);
+  free(lobes);
   pn_render_scene_free(&rs);
   pn_sampler_free(smp);
   return err;

@@ -379,6 +379,17 @@ static pn_rgb spawn(const pn_render_scene *rs, const surface *s, pn_vec3 dir, ra
 /* The interior ior of an object (1 without an interior). */
 static double ior_of(const pn_interior *in) { return in && in->ior > 0.0 ? in->ior : 1.0; }
 
+/* The lobe made for glossy side a (render.c), or NULL. */
+static const pn_gloss_lobe *lobe_of(const pn_render_scene *rs, double a) {
+  size_t lo = 0, hi = rs->n_lobes;
+  while (lo < hi) {
+    size_t mid = lo + (hi - lo) / 2;
+    if (rs->lobes[mid].a < a) lo = mid + 1;
+    else hi = mid;
+  }
+  return lo < rs->n_lobes && rs->lobes[lo].a == a ? &rs->lobes[lo] : NULL;
+}
+
 static pn_rgb reflect_ray(const pn_render_scene *rs, const surface *s, pn_vec3 n, pn_rgb w,
                           double blur, ray_state st, pn_shade_ctx *ctx) {
   ray_state r = st;
@@ -392,7 +403,7 @@ static pn_rgb reflect_ray(const pn_render_scene *rs, const surface *s, pn_vec3 n
   if (blur > 0.0) {   /* DRT: glossy reflection (gloss.h) */
     double u, v;
     drt_pair(ctx, pn_sampler_dim_reflect(ctx->sampler, st.depth), &u, &v);
-    dir = pn_gloss_dir(dir, s->n, blur, u, v);
+    dir = pn_gloss_dir(dir, s->n, blur, lobe_of(rs, blur), u, v);
   }
   ctx->stats.reflected_rays++;
   return spawn(rs, s, dir, r, ctx);
@@ -422,7 +433,7 @@ static pn_rgb transmit_ray(const pn_render_scene *rs, const surface *s, pn_vec3 
   if (blur > 0.0) {   /* DRT: glossy translucency (gloss.h) */
     double u, v;
     drt_pair(ctx, pn_sampler_dim_refract(ctx->sampler, st.depth), &u, &v);
-    dir = pn_gloss_dir(dir, pn_v3_neg(s->n), blur, u, v);
+    dir = pn_gloss_dir(dir, pn_v3_neg(s->n), blur, lobe_of(rs, blur), u, v);
   }
   ctx->stats.refracted_rays++;
   return pn_rgb_mul(trans, spawn(rs, s, dir, r, ctx));

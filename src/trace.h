@@ -19,6 +19,7 @@
 #include "bvh.h"
 #include "color.h"
 #include "csg.h"
+#include "gloss.h"
 #include "scene.h"
 #include "shape.h"
 #include "vec.h"
@@ -50,6 +51,9 @@ typedef struct pn_render_scene {
   pn_bvh bvh;                   /* over the bounded objects; prims index objects */
   pn_csg_cache cache;           /* prepared primitive data (mesh BVHs, shared by instances) */
   pn_rgb background;            /* colour of rays that hit nothing */
+  const pn_gloss_lobe *lobes;   /* the glossy sides the scene's finishes use, by increasing
+                                   side (made and freed by render.c; NULL: none made) */
+  size_t n_lobes;
 } pn_render_scene;
 
 /* Build and free the prepared scene. 0, or -1 when memory runs out. */

@@ -146,9 +146,12 @@ static void test_gloss(void) {
       sum += 1.0 / sqrt(1 + u * u + v * v);
     }
   CHECK_NEAR(pn_gloss_F(0.7, 0.4), sum * 0.7 * 0.4 / (n * n), 1e-6);
+  /* the χ² test of the density, without and with the side's lobe (its table's guess) */
   double sides[2] = {0.5, 2.0};
-  for (int t = 0; t < 2; t++) {
-    double a = sides[t], h = a / 2, total = cell_mass(-h, h, -h, h);
+  for (int t = 0; t < 4; t++) {
+    double a = sides[t % 2], h = a / 2, total = cell_mass(-h, h, -h, h);
+    pn_gloss_lobe lobe;
+    pn_gloss_lobe_make(&lobe, a);
     double obs[64] = {0}, exp_[64];
     for (int i = 0; i < 8; i++)
       for (int j = 0; j < 8; j++)
@@ -156,7 +159,7 @@ static void test_gloss(void) {
                                         -h + a * (j + 1) / 8) / total;
     for (uint32_t k = 0; k < N; k++) {
       double x, y;
-      pn_gloss_square(a, uni(k, 8), uni(k, 9), &x, &y);
+      pn_gloss_square(a, t < 2 ? NULL : &lobe, uni(k, 8), uni(k, 9), &x, &y);
       int i = (int)((x + h) / a * 8), j = (int)((y + h) / a * 8);
       CHECK(i >= 0 && i < 8 && j >= 0 && j < 8);
       obs[(i & 7) * 8 + (j & 7)]++;
@@ -164,27 +167,34 @@ static void test_gloss(void) {
     CHECK(chi2_ok(obs, exp_, 64));
   }
   /* the marginal's inversion: F(x, h) = (2u - 1) F(h, h) to rounding, from a near-mirror
-   * side to a very wide one */
-  double worst = 0.0;
+   * side to a very wide one, from either guess, and the two x agree to rounding */
+  double worst = 0.0, apart = 0.0;
   const double wide[5] = {1e-4, 0.02, 0.2, 2.0, 50.0};
   for (int t = 0; t < 5; t++) {
     double h = wide[t] / 2, total = pn_gloss_F(h, h);
+    pn_gloss_lobe lobe;
+    pn_gloss_lobe_make(&lobe, wide[t]);
     for (int i = 0; i <= 1000; i++) {
-      double u = i / 1000.0 * 0x1.fffffffffffffp-1, x, y;
-      pn_gloss_square(wide[t], u, 0.5, &x, &y);
-      double r = fabs(pn_gloss_F(x, h) - (2.0 * u - 1.0) * total) / total;
-      if (r > worst) worst = r;
+      double u = i / 1000.0 * 0x1.fffffffffffffp-1, x[2], y;
+      for (int m = 0; m < 2; m++) {
+        pn_gloss_square(wide[t], m ? &lobe : NULL, u, 0.5, &x[m], &y);
+        double r = fabs(pn_gloss_F(x[m], h) - (2.0 * u - 1.0) * total) / total;
+        if (r > worst) worst = r;
+      }
+      if (fabs(x[1] - x[0]) / h > apart) apart = fabs(x[1] - x[0]) / h;
     }
   }
-  printf("gloss: worst relative residual of the marginal's inversion %.2g\n", worst);
-  CHECK(worst < 1e-13);
+  printf("gloss: worst relative residual of the marginal's inversion %.2g, guesses apart by "
+         "%.2g h\n", worst, apart);
+  CHECK(worst < 1e-13 && apart < 1e-13);
   /* a = 0 is the mirror; a folded direction stays above the surface */
   pn_vec3 r = pn_v3_norm(pn_v3(0.3, 0.2, 0.9)), up = pn_v3(0, 0, 1);
-  pn_vec3 d0 = pn_gloss_dir(r, up, 0.0, 0.3, 0.8);
+  pn_vec3 d0 = pn_gloss_dir(r, up, 0.0, NULL, 0.3, 0.8);
   CHECK(d0.x == r.x && d0.y == r.y && d0.z == r.z);
   pn_vec3 g = pn_v3_norm(pn_v3(1, 0, 0.02));
   int below = 0;
-  for (uint32_t k = 0; k < 10000; k++) below += pn_v3_dot(pn_gloss_dir(g, up, 1.0, uni(k, 1), uni(k, 2)), up) < 0;
+  for (uint32_t k = 0; k < 10000; k++)
+    below += pn_v3_dot(pn_gloss_dir(g, up, 1.0, NULL, uni(k, 1), uni(k, 2)), up) < 0;
   CHECK(below == 0);
 }
 
