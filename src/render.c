@@ -91,24 +91,29 @@ typedef struct worker {
 #define EFFECT_SAMPLES 16     /* samples for an effect that names no count of its own */
 #define DEFAULT_MIN_SPP 4
 
-/* The distinct sides of glossy finishes met (grown as they are; failed: out of memory). */
+/* Glossy sides a render makes lobes for (gloss.h), at most: a scene with more distinct ones
+ * (a macro's random blur on every object, say) gets none, rather than a table each. */
+#define MAX_LOBES 64
+
+/* The distinct sides of glossy finishes met; too_many: more than MAX_LOBES. */
 typedef struct side_set {
-  double *v;
-  size_t n, cap;
-  bool failed;
+  double v[MAX_LOBES];
+  size_t n, last;   /* last: where the previous side was found (a scene repeats its few) */
+  bool too_many;
 } side_set;
 
 static void side_add(side_set *set, double a) {
-  if (!set || !(a > 0.0)) return;
+  if (!set || !(a > 0.0) || set->too_many || (set->n && set->v[set->last] == a)) return;
   for (size_t i = 0; i < set->n; i++)
-    if (set->v[i] == a) return;
-  if (set->n == set->cap) {
-    size_t cap = set->cap ? 2 * set->cap : 8;
-    double *v = realloc(set->v, cap * sizeof *v);
-    if (!v) { set->failed = true; return; }
-    set->v = v;
-    set->cap = cap;
+    if (set->v[i] == a) {
+      set->last = i;
+      return;
+    }
+  if (set->n == MAX_LOBES) {
+    set->too_many = true;
+    return;
   }
+  set->last = set->n;
   set->v[set->n++] = a;
 }
 
@@ -152,13 +157,12 @@ static int side_cmp(const void *a, const void *b) {
 }
 
 /* A lobe (gloss.h) for each side in set, by increasing side, into *n; NULL (and 0) when there
- * are none or memory ran out, and gloss is sampled without. Frees set's array. */
+ * are none, too many or no memory, and gloss is sampled without. */
 static pn_gloss_lobe *make_lobes(side_set *set, size_t *n) {
-  pn_gloss_lobe *lobes = set->n && !set->failed ? malloc(set->n * sizeof *lobes) : NULL;
+  pn_gloss_lobe *lobes = set->n && !set->too_many ? malloc(set->n * sizeof *lobes) : NULL;
   *n = lobes ? set->n : 0;
   if (lobes) qsort(set->v, set->n, sizeof *set->v, side_cmp);
   for (size_t i = 0; i < *n; i++) pn_gloss_lobe_make(&lobes[i], set->v[i]);
-  free(set->v);
   return lobes;
 }
 
@@ -778,11 +782,12 @@ int pn_render(const pn_scene *scene, const pn_render_opts *opts, pn_image *out,
   pn_sampler *smp = pn_sampler_new(plan.sampler, plan.max_spp, opts->seed);
   if (!smp) return PN_RENDER_ESAMPLER;   /* (or no memory for a few bytes) */
   if (smp->spp < plan.max_spp) plan.min_spp = plan.max_spp = smp->spp;
-  side_set sides = {NULL, 0, 0, false};
+  side_set sides;
+  sides.n = sides.last = 0;
+  sides.too_many = false;
   smp->layout = scene_layout(scene, &sides);
   pn_render_scene rs;
   if (pn_render_scene_init(&rs, scene) != 0) {
-    free(sides.v);
     pn_sampler_free(smp);
     return PN_RENDER_ENOMEM;
   }
