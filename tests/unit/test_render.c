@@ -535,8 +535,8 @@ static void pool_round(void *arg, int i) {
   c->ran[i] = c->round;
 }
 
-/* Every worker runs every round once and in order, with the rounds close together (helpers
- * spinning) and 10 ms apart (helpers asleep, past the spin); a pool of one is the caller. */
+/* Every worker runs every round once and in order, with the rounds close together and 10 ms
+ * apart (every helper long asleep); a pool of one is the caller. */
 static void test_pool(void) {
   for (int size = 1; size <= POOL_MAX; size++) {
     pn_pool *p = pn_pool_new(size);
