@@ -1,5 +1,5 @@
 /* render.c — the tile scheduler: a pool of threads (pool.h) taking tiles from a shared
- * counter, the main thread among them and drawing the progress display between its tiles;
+ * counter, the main thread among them and drawing the progress display between its rows;
  * each pixel takes its camera samples (fixed or adaptive, each one point in every dimension:
  * pixel, lens, time, then per bounce lights and gloss), averaged or splatted through the
  * pixel filter into the film. Also the sampling plan: how many samples the options and the
@@ -68,7 +68,7 @@ typedef struct job {
   atomic_uint_fast64_t pixels_done;
   struct worker *workers;          /* one per thread of the pool; [0] the main thread's */
   int n_workers;
-  pn_progress *prog;               /* redrawn by worker 0 between its tiles */
+  pn_progress *prog;               /* redrawn by worker 0 after each of its rows */
 } job;
 
 /* Each worker on cache lines of its own: its counters change at every ray and sample, and a
@@ -478,25 +478,37 @@ static size_t mark_active(job *jb) {
   return active;
 }
 
-static void render_tile(job *jb, worker *w, int index) {
-  int x0 = (index % jb->tiles_x) * jb->tile, y0 = (index / jb->tiles_x) * jb->tile;
-  int x1 = x0 + jb->tile < jb->out->width ? x0 + jb->tile : jb->out->width;
-  int y1 = y0 + jb->tile < jb->out->height ? y0 + jb->tile : jb->out->height;
-  for (int y = y0; y < y1; y++)
-    for (int x = x0; x < x1; x++) render_pixel(jb, w, x, y);
-  if (jb->first_round)   /* progress counts each pixel once a pass */
-    atomic_fetch_add_explicit(&jb->pixels_done, (uint64_t)(x1 - x0) * (uint64_t)(y1 - y0),
-                            memory_order_relaxed);
-}
-
 static uint64_t rays_so_far(const worker *w, int n) {
   uint64_t r = 0;
   for (int i = 0; i < n; i++) r += atomic_load_explicit(&w[i].rays_seen, memory_order_relaxed);
   return r;
 }
 
-/* Worker i's part of a round (pn_pool_fn): tiles from the queue until it is empty; worker 0,
- * the main thread, redraws the progress display between its tiles. */
+/* After a row of a tile (pixels wide): its pixels counted (once a pass) and the worker's rays
+ * published for the progress display, which worker 0, the main thread, redraws when due. */
+static void row_done(job *jb, worker *w, int pixels) {
+  if (jb->first_round)
+    atomic_fetch_add_explicit(&jb->pixels_done, (uint64_t)pixels, memory_order_relaxed);
+  const pn_shade_stats *rs = &w->ctx.stats;
+  atomic_store_explicit(&w->rays_seen, rs->camera_rays + rs->shadow_rays + rs->reflected_rays +
+                                           rs->refracted_rays,
+                        memory_order_relaxed);
+  if (w == jb->workers)
+    pn_progress_update(jb->prog, atomic_load(&jb->pixels_done),
+                       rays_so_far(jb->workers, jb->n_workers));
+}
+
+static void render_tile(job *jb, worker *w, int index) {
+  int x0 = (index % jb->tiles_x) * jb->tile, y0 = (index / jb->tiles_x) * jb->tile;
+  int x1 = x0 + jb->tile < jb->out->width ? x0 + jb->tile : jb->out->width;
+  int y1 = y0 + jb->tile < jb->out->height ? y0 + jb->tile : jb->out->height;
+  for (int y = y0; y < y1; y++) {
+    for (int x = x0; x < x1; x++) render_pixel(jb, w, x, y);
+    row_done(jb, w, x1 - x0);
+  }
+}
+
+/* Worker i's part of a round (pn_pool_fn): tiles from the queue until it is empty. */
 static void round_work(void *arg, int i) {
   job *jb = arg;
   worker *w = &jb->workers[i];
@@ -504,13 +516,6 @@ static void round_work(void *arg, int i) {
     int t = atomic_fetch_add_explicit(&jb->next_tile, 1, memory_order_relaxed);
     if (t >= jb->n_tiles) break;
     render_tile(jb, w, t);
-    const pn_shade_stats *rs = &w->ctx.stats;
-    atomic_store_explicit(&w->rays_seen, rs->camera_rays + rs->shadow_rays + rs->reflected_rays +
-                                             rs->refracted_rays,
-                          memory_order_relaxed);
-    if (i == 0)
-      pn_progress_update(jb->prog, atomic_load(&jb->pixels_done),
-                         rays_so_far(jb->workers, jb->n_workers));
   }
 }
 
