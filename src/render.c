@@ -68,7 +68,7 @@ typedef struct job {
   atomic_uint_fast64_t pixels_done;
   struct worker *workers;          /* one per thread of the pool; [0] the main thread's */
   int n_workers;
-  pn_progress *prog;               /* redrawn by worker 0 after each of its rows */
+  pn_progress *prog;               /* redrawn by worker 0, the main thread, between its rows */
 } job;
 
 /* Each worker on cache lines of its own: its counters change at every ray and sample, and a
@@ -484,28 +484,28 @@ static uint64_t rays_so_far(const worker *w, int n) {
   return r;
 }
 
-/* After a row of a tile (pixels wide): its pixels counted (once a pass) and the worker's rays
- * published for the progress display, which worker 0, the main thread, redraws when due. */
-static void row_done(job *jb, worker *w, int pixels) {
-  if (jb->first_round)
-    atomic_fetch_add_explicit(&jb->pixels_done, (uint64_t)pixels, memory_order_relaxed);
-  const pn_shade_stats *rs = &w->ctx.stats;
-  atomic_store_explicit(&w->rays_seen, rs->camera_rays + rs->shadow_rays + rs->reflected_rays +
-                                           rs->refracted_rays,
-                        memory_order_relaxed);
-  if (w == jb->workers)
-    pn_progress_update(jb->prog, atomic_load(&jb->pixels_done),
-                       rays_so_far(jb->workers, jb->n_workers));
+/* The main thread's redraw of the progress display, when due (cheap when not: a clock read). */
+static void progress(job *jb) {
+  pn_progress_update(jb->prog, atomic_load(&jb->pixels_done),
+                     rays_so_far(jb->workers, jb->n_workers));
 }
 
 static void render_tile(job *jb, worker *w, int index) {
   int x0 = (index % jb->tiles_x) * jb->tile, y0 = (index / jb->tiles_x) * jb->tile;
   int x1 = x0 + jb->tile < jb->out->width ? x0 + jb->tile : jb->out->width;
   int y1 = y0 + jb->tile < jb->out->height ? y0 + jb->tile : jb->out->height;
+  bool main_thread = w == jb->workers;
   for (int y = y0; y < y1; y++) {
     for (int x = x0; x < x1; x++) render_pixel(jb, w, x, y);
-    row_done(jb, w, x1 - x0);
+    if (main_thread) progress(jb);   /* (a long tile still redraws the time) */
   }
+  if (jb->first_round)   /* progress counts each pixel once a pass */
+    atomic_fetch_add_explicit(&jb->pixels_done, (uint64_t)(x1 - x0) * (uint64_t)(y1 - y0),
+                              memory_order_relaxed);
+  const pn_shade_stats *rs = &w->ctx.stats;
+  atomic_store_explicit(&w->rays_seen, rs->camera_rays + rs->shadow_rays + rs->reflected_rays +
+                                           rs->refracted_rays,
+                        memory_order_relaxed);
 }
 
 /* Worker i's part of a round (pn_pool_fn): tiles from the queue until it is empty. */
