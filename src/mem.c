@@ -35,11 +35,13 @@ void *pn_mem_huge(size_t bytes) {
 #endif
 }
 
-/* calloc(n, size), in huge pages from huge_from bytes on, else calloc's; populated and
- * written now, so that each page's first touch is paid here and not in a worker. */
-static void *zeroed(size_t n, size_t size, size_t huge_from) {
+/* calloc(n, size): below small_from bytes calloc's alone; else in huge pages from huge_from
+ * bytes on, or calloc's, populated and written now, so that each page's first touch is paid
+ * here and not in a worker. */
+static void *zeroed(size_t n, size_t size, size_t small_from, size_t huge_from) {
   if (size && n > SIZE_MAX / size) return NULL;
   size_t bytes = (n ? n : 1) * (size ? size : 1);
+  if (bytes < small_from) return calloc(1, bytes);
   void *p = bytes >= huge_from ? pn_mem_huge(bytes) : NULL;
   if (!p && !(p = calloc(1, bytes))) return NULL;
   /* the bytes used only: with huge pages that is the whole of each 2 MB page, without them
@@ -50,11 +52,6 @@ static void *zeroed(size_t n, size_t size, size_t huge_from) {
   return p;
 }
 
-void *pn_mem_calloc(size_t n, size_t size) {
-  if (size && n > SIZE_MAX / size) return NULL;
-  size_t bytes = (n ? n : 1) * (size ? size : 1);
-  if (bytes < ((size_t)1 << 18)) return calloc(1, bytes);
-  return zeroed(n, size, 0);
-}
+void *pn_mem_calloc(size_t n, size_t size) { return zeroed(n, size, (size_t)1 << 18, 0); }
 
-void *pn_mem_calloc_cold(size_t n, size_t size) { return zeroed(n, size, HUGE_PAGE); }
+void *pn_mem_calloc_cold(size_t n, size_t size) { return zeroed(n, size, 0, HUGE_PAGE); }
