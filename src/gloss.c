@@ -74,8 +74,9 @@ void pn_gloss_lobe_make(pn_gloss_lobe *l, double a) {
 }
 
 /* The constants of the last side sampled on this thread without a lobe (a scene has few
- * blur values, and each costs four transcendental functions): half side, F(h, h), asinh(h). */
-static _Thread_local struct { double h, total, ash; } last = {-1.0, 0.0, 0.0};
+ * blur values, and each costs four transcendental functions): half side, F(h, h), asinh(h),
+ * sqrt(1 + h²). */
+static _Thread_local struct { double h, total, ash, sh; } last = {-1.0, 0.0, 0.0, 1.0};
 
 void pn_gloss_square(double a, const pn_gloss_lobe *lobe, double u, double v, double *x,
                      double *y) {
@@ -92,9 +93,10 @@ void pn_gloss_square(double a, const pn_gloss_lobe *lobe, double u, double v, do
       last.h = h;
       last.total = pn_gloss_F(h, h);
       last.ash = asinh(h);
+      last.sh = sqrt(1.0 + h * h);
     }
     double target = (2.0 * u - 1.0) * last.total;
-    *x = invert_marginal(h, sqrt(1.0 + h * h), target, guess(last.ash, target));
+    *x = invert_marginal(h, last.sh, target, guess(last.ash, target));
   }
   double c = sqrt(1.0 + *x * *x);
   *y = c * sinh((2.0 * v - 1.0) * asinh(h / c));
